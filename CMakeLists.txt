@@ -1,0 +1,54 @@
+# SDPH superbuild: LAMMPS (from source) with the SDPH package compiled in, plus the tests.
+cmake_minimum_required(VERSION 3.16)
+project(sdph CXX C)
+
+include(cmake/LammpsSource.cmake)   # sets LAMMPS_SOURCE_DIR (the LAMMPS tree root)
+
+option(SDPH_ENABLE_TESTS "Build the GoogleTest suite" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+  message(STATUS "Using ccache: ${CCACHE_PROGRAM}")
+endif()
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# LAMMPS configuration: the packages SDPH needs or is compared against.
+set(BUILD_MPI ON CACHE BOOL "" FORCE)
+set(BUILD_OMP OFF CACHE BOOL "")
+set(LAMMPS_EXCEPTIONS ON CACHE BOOL "" FORCE)  # errors become catchable exceptions (tests)
+set(PKG_GRANULAR ON CACHE BOOL "")
+set(PKG_SPH ON CACHE BOOL "")
+set(PKG_KSPACE ON CACHE BOOL "")
+set(FFT FFTW3 CACHE STRING "")
+set(WITH_JPEG OFF CACHE BOOL "")
+set(WITH_PNG OFF CACHE BOOL "")
+set(WITH_GZIP OFF CACHE BOOL "")
+set(WITH_FFMPEG OFF CACHE BOOL "")
+set(BUILD_DOC OFF CACHE BOOL "")
+
+# Register SDPH's styles before LAMMPS generates its style headers (DESIGN.md).
+set(SDPH_PACKAGE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src/SDPH)
+list(APPEND CMAKE_MODULE_PATH ${LAMMPS_SOURCE_DIR}/cmake/Modules)
+include(StyleHeaderUtils)
+RegisterStyles(${SDPH_PACKAGE_DIR})
+
+add_subdirectory(${LAMMPS_SOURCE_DIR}/cmake lammps)
+
+file(GLOB SDPH_SOURCES CONFIGURE_DEPENDS ${SDPH_PACKAGE_DIR}/*.cpp)
+file(GLOB SDPH_HEADERS CONFIGURE_DEPENDS ${SDPH_PACKAGE_DIR}/*.h)
+target_sources(lammps PRIVATE ${SDPH_SOURCES})
+target_include_directories(lammps PUBLIC $<BUILD_INTERFACE:${SDPH_PACKAGE_DIR}>)
+set_target_properties(lammps PROPERTIES CXX_STANDARD 17)
+set_target_properties(lmp PROPERTIES CXX_STANDARD 17 RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Our code is warning-free; LAMMPS's own sources keep LAMMPS's flags.
+set_source_files_properties(${SDPH_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Werror")
+
+if(SDPH_ENABLE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

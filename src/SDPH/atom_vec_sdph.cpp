@@ -1,0 +1,185 @@
+/* ----------------------------------------------------------------------
+   SDPH package for LAMMPS: atom_style sdph (PHYSICS.md section 1).
+------------------------------------------------------------------------- */
+
+#include "atom_vec_sdph.h"
+
+#include "atom.h"
+#include "error.h"
+#include "memory.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// The fields this style reports to compute property/atom, in index order.
+const char *const property_names[] = {"rho",   "drho",   "ngrain", "dmean", "dvar",
+                                      "theta", "dtheta", "temp",   "dtemp"};
+constexpr int num_properties = sizeof(property_names) / sizeof(property_names[0]);
+
+// Where stale Atom::peratom entries point once their owner is gone.
+double *orphaned_field = nullptr;
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSDPH::AtomVecSDPH(LAMMPS *lmp) :
+    AtomVec(lmp), ngrain(nullptr), dmean(nullptr), dvar(nullptr), theta(nullptr), dtheta(nullptr),
+    temp(nullptr), dtemp(nullptr), rmass(nullptr), rho(nullptr), drho(nullptr), vest(nullptr)
+{
+  molecular = Atom::ATOMIC;
+  mass_type = PER_ATOM;
+  forceclearflag = 1;
+
+  atom->rmass_flag = 1;
+  atom->rho_flag = 1;
+  atom->vest_flag = 1;
+
+  register_field("ngrain", &ngrain);
+  register_field("dmean", &dmean);
+  register_field("dvar", &dvar);
+  register_field("theta", &theta);
+  register_field("dtheta", &dtheta);
+  register_field("temp", &temp);
+  register_field("dtemp", &dtemp);
+
+  // Ghosts carry everything the pair and gas styles read (forward comm every step, so
+  // that mass and size changes by evaporation reach the ghosts too); rates are summed
+  // back from ghosts for newton_pair on; rates never migrate, they are recomputed.
+  fields_grow = (char *) "rmass rho drho vest ngrain dmean dvar theta dtheta temp dtemp";
+  fields_copy = (char *) "rmass rho drho vest ngrain dmean dvar theta dtheta temp dtemp";
+  fields_comm = (char *) "rmass rho vest dmean dvar theta temp";
+  fields_comm_vel = (char *) "rmass rho vest dmean dvar theta temp";
+  fields_reverse = (char *) "drho dtheta dtemp";
+  fields_border = (char *) "rmass rho vest ngrain dmean dvar theta temp";
+  fields_border_vel = (char *) "rmass rho vest ngrain dmean dvar theta temp";
+  fields_exchange = (char *) "rmass rho vest ngrain dmean dvar theta temp";
+  fields_restart = (char *) "rmass rho vest ngrain dmean dvar theta temp";
+  fields_create = (char *) "rmass rho vest ngrain dmean dvar theta dtheta temp dtemp drho";
+  fields_data_atom = (char *) "id type rmass rho ngrain dmean dvar theta temp x";
+  fields_data_vel = (char *) "id v";
+
+  setup_fields();
+}
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecSDPH::~AtomVecSDPH()
+{
+  for (double **field : {&ngrain, &dmean, &dvar, &theta, &dtheta, &temp, &dtemp})
+    memory->destroy(*field);
+
+  // Atom keeps its peratom table across atom_style commands; do not leave it pointing
+  // into this object.
+  for (int i = 0; i < atom->nperatom; i++) {
+    const char *name = atom->peratom[i].name;
+    for (const char *own : {"ngrain", "dmean", "dvar", "theta", "dtheta", "temp", "dtemp"})
+      if (strcmp(name, own) == 0) atom->peratom[i].address = &orphaned_field;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   add a field to Atom's peratom table, or re-point an entry left by an earlier
+   atom_style sdph command (Atom never removes entries)
+------------------------------------------------------------------------- */
+
+void AtomVecSDPH::register_field(const char *name, double **address)
+{
+  for (int i = 0; i < atom->nperatom; i++) {
+    if (strcmp(atom->peratom[i].name, name) == 0) {
+      if (atom->peratom[i].datatype != Atom::DOUBLE || atom->peratom[i].cols != 0)
+        error->all(FLERR, "atom_style sdph: per-atom field {} already exists with another type",
+                   name);
+      atom->peratom[i].address = address;
+      return;
+    }
+  }
+  atom->add_peratom(name, address, Atom::DOUBLE, 0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSDPH::grow_pointers()
+{
+  rmass = atom->rmass;
+  rho = atom->rho;
+  drho = atom->drho;
+  vest = atom->vest;
+}
+
+/* ----------------------------------------------------------------------
+   zero the rates that the pair style accumulates, like forces
+------------------------------------------------------------------------- */
+
+void AtomVecSDPH::force_clear(int n, size_t nbytes)
+{
+  memset(&drho[n], 0, nbytes);
+  memset(&dtheta[n], 0, nbytes);
+  memset(&dtemp[n], 0, nbytes);
+}
+
+/* ----------------------------------------------------------------------
+   create_atoms defaults: unit mass and density, one grain; set the real values
+   with set_sdph
+------------------------------------------------------------------------- */
+
+void AtomVecSDPH::create_atom_post(int ilocal)
+{
+  rmass[ilocal] = 1.0;
+  rho[ilocal] = 1.0;
+  ngrain[ilocal] = 1.0;
+}
+
+/* ----------------------------------------------------------------------
+   check what AtomVec::data_atom() just unpacked and clear the rates
+------------------------------------------------------------------------- */
+
+void AtomVecSDPH::data_atom_post(int ilocal)
+{
+  const struct {
+    const char *name;
+    double value;
+    bool strictly_positive;
+  } checks[] = {{"mass", rmass[ilocal], true},    {"rho", rho[ilocal], true},
+                {"ngrain", ngrain[ilocal], true}, {"dmean", dmean[ilocal], false},
+                {"dvar", dvar[ilocal], false},    {"theta", theta[ilocal], false},
+                {"temp", temp[ilocal], false}};
+  for (const auto &check : checks) {
+    const bool ok = std::isfinite(check.value) &&
+        (check.strictly_positive ? check.value > 0.0 : check.value >= 0.0);
+    if (!ok)
+      error->one(FLERR, "Invalid {} {} in Atoms section of data file for atom {} (atom_style sdph)",
+                 check.name, check.value, atom->tag[ilocal]);
+  }
+  vest[ilocal][0] = vest[ilocal][1] = vest[ilocal][2] = 0.0;
+  drho[ilocal] = dtheta[ilocal] = dtemp[ilocal] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   index of a named per-atom property for compute property/atom, -1 if unknown
+------------------------------------------------------------------------- */
+
+int AtomVecSDPH::property_atom(char *name)
+{
+  for (int i = 0; i < num_properties; i++)
+    if (strcmp(name, property_names[i]) == 0) return i;
+  return -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecSDPH::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
+{
+  const double *const sources[num_properties] = {rho,   drho,   ngrain, dmean, dvar,
+                                                 theta, dtheta, temp,   dtemp};
+  if (index < 0 || index >= num_properties) return;
+  const double *field = sources[index];
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  for (int i = 0, n = 0; i < nlocal; i++, n += nvalues)
+    buf[n] = (mask[i] & groupbit) ? field[i] : 0.0;
+}

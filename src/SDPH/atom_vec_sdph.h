@@ -1,0 +1,47 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SDPH package for LAMMPS: smoothed discrete particle hydrodynamics.
+   atom_style sdph: per-atom state of one SDPH particle (a group of grains),
+   see doc/atom_style_sdph.rst and PHYSICS.md section 1.
+------------------------------------------------------------------------- */
+
+#ifdef ATOM_CLASS
+// clang-format off
+AtomStyle(sdph,AtomVecSDPH);
+// clang-format on
+#else
+
+#ifndef LMP_ATOM_VEC_SDPH_H
+#define LMP_ATOM_VEC_SDPH_H
+
+#include "atom_vec.h"
+
+namespace LAMMPS_NS {
+
+class AtomVecSDPH : public AtomVec {
+ public:
+  AtomVecSDPH(class LAMMPS *);
+  ~AtomVecSDPH() override;
+
+  void grow_pointers() override;
+  void force_clear(int, size_t) override;
+  void create_atom_post(int) override;
+  void data_atom_post(int) override;
+  int property_atom(char *) override;
+  void pack_property_atom(int, double *, int, int) override;
+
+  // Per-atom fields that LAMMPS's Atom class does not know; owned here and registered
+  // with Atom::add_peratom() so the generic AtomVec machinery grows, communicates and
+  // stores them.  Public so that SDPH styles can reach them via sdph::fields().
+  double *ngrain, *dmean, *dvar, *theta, *dtheta, *temp, *dtemp;
+
+ private:
+  double *rmass, *rho, *drho;
+  double **vest;
+
+  void register_field(const char *name, double **address);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

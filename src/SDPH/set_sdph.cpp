@@ -1,0 +1,177 @@
+/* ----------------------------------------------------------------------
+   SDPH package for LAMMPS: set_sdph group-ID keyword value ...
+------------------------------------------------------------------------- */
+
+#include "set_sdph.h"
+
+#include "atom.h"
+#include "atom_vec_sdph.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "group.h"
+#include "input.h"
+#include "memory.h"
+#include "sdph_grains.h"
+#include "variable.h"
+
+#include <cmath>
+#include <vector>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+bool is_field_keyword(const std::string &keyword)
+{
+  for (const char *name : {"mass", "rho", "ngrain", "dmean", "dvar", "theta", "temp"})
+    if (keyword == name) return true;
+  return false;
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+void SetSDPH::command(int narg, char **arg)
+{
+  if (domain->box_exist == 0)
+    error->all(FLERR, "set_sdph command before simulation box is defined");
+  if (atom->natoms == 0) error->all(FLERR, "set_sdph command with no atoms existing");
+  if (!dynamic_cast<AtomVecSDPH *>(atom->avec))
+    error->all(FLERR, "set_sdph command requires atom_style sdph");
+  if (narg < 3 || narg % 2 == 0)
+    error->all(FLERR, "Illegal set_sdph command: expected set_sdph group-ID keyword value ...");
+
+  igroup = group->find(arg[0]);
+  if (igroup == -1) error->all(FLERR, "set_sdph: could not find group ID {}", arg[0]);
+  groupbit = group->bitmask[igroup];
+
+  // keywords act in the order given, so a derived value may use one set just before
+  for (int iarg = 1; iarg < narg; iarg += 2) {
+    const std::string keyword = arg[iarg];
+    if (is_field_keyword(keyword))
+      assign(keyword, arg[iarg + 1]);
+    else if (keyword == "mass/grains" || keyword == "ngrain/mass")
+      derive(keyword, arg[iarg + 1]);
+    else
+      error->all(FLERR, "set_sdph: unknown keyword {}", keyword);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   constant or atom-style variable value for each local atom of the group
+------------------------------------------------------------------------- */
+
+void SetSDPH::per_atom_values(const std::string &keyword, const char *value, double *values)
+{
+  const int nlocal = atom->nlocal;
+  if (utils::strmatch(value, "^v_")) {
+    const int ivar = input->variable->find(value + 2);
+    if (ivar < 0)
+      error->all(FLERR, "set_sdph {}: variable name {} does not exist", keyword, value + 2);
+    if (!input->variable->atomstyle(ivar))
+      error->all(FLERR, "set_sdph {}: variable {} is not atom-style", keyword, value + 2);
+    input->variable->compute_atom(ivar, igroup, values, 1, 0);
+  } else {
+    const double constant = utils::numeric(FLERR, value, false, lmp);
+    for (int i = 0; i < nlocal; i++) values[i] = constant;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   stop with an error naming the keyword and the first offending atom
+------------------------------------------------------------------------- */
+
+void SetSDPH::check_range(const std::string &keyword, const double *field, bool strictly_positive)
+{
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  tagint first_bad = MAXTAGINT;
+  double bad_value = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const bool ok =
+        std::isfinite(field[i]) && (strictly_positive ? field[i] > 0.0 : field[i] >= 0.0);
+    if (!ok && tag[i] < first_bad) {
+      first_bad = tag[i];
+      bad_value = field[i];
+    }
+  }
+  tagint global_first = MAXTAGINT;
+  MPI_Allreduce(&first_bad, &global_first, 1, MPI_LMP_TAGINT, MPI_MIN, world);
+  if (global_first == MAXTAGINT) return;
+  int owner = (first_bad == global_first) ? comm->me : -1, global_owner = -1;
+  MPI_Allreduce(&owner, &global_owner, 1, MPI_INT, MPI_MAX, world);
+  MPI_Bcast(&bad_value, 1, MPI_DOUBLE, global_owner, world);
+  error->all(FLERR, "set_sdph {}: value {} for atom {} must be {}", keyword, bad_value,
+             global_first, strictly_positive ? "finite and > 0" : "finite and >= 0");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void SetSDPH::assign(const std::string &keyword, const char *value)
+{
+  auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+  double *field = nullptr;
+  bool strictly_positive = false;
+  if (keyword == "mass") {
+    field = atom->rmass;
+    strictly_positive = true;
+  } else if (keyword == "rho") {
+    field = atom->rho;
+    strictly_positive = true;
+  } else if (keyword == "ngrain") {
+    field = avec->ngrain;
+    strictly_positive = true;
+  } else if (keyword == "dmean") {
+    field = avec->dmean;
+  } else if (keyword == "dvar") {
+    field = avec->dvar;
+  } else if (keyword == "theta") {
+    field = avec->theta;
+  } else {
+    field = avec->temp;
+  }
+
+  const int nlocal = atom->nlocal;
+  std::vector<double> values(nlocal > 0 ? nlocal : 1);
+  per_atom_values(keyword, value, values.data());
+
+  // validate before writing, so a rejected command leaves the atoms unchanged
+  check_range(keyword, values.data(), strictly_positive);
+  const int *mask = atom->mask;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) field[i] = values[i];
+}
+
+/* ----------------------------------------------------------------------
+   mass/grains rho_s: mass = ngrain * mean grain mass(dmean, dvar, rho_s)
+   ngrain/mass rho_s: ngrain = mass / mean grain mass(dmean, dvar, rho_s)
+------------------------------------------------------------------------- */
+
+void SetSDPH::derive(const std::string &keyword, const char *value)
+{
+  auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+  const double rho_s = utils::numeric(FLERR, value, false, lmp);
+  if (!(rho_s > 0.0)) error->all(FLERR, "set_sdph {}: material density must be > 0", keyword);
+
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  const int dimension = domain->dimension;
+  std::vector<double> grain_mass(nlocal > 0 ? nlocal : 1, 1.0);
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit)
+      grain_mass[i] = sdph::mean_grain_mass(avec->dmean[i], avec->dvar[i], rho_s, dimension);
+  check_range(keyword + " (grain mass from dmean and dvar)", grain_mass.data(), true);
+
+  std::vector<double> result(nlocal > 0 ? nlocal : 1);
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit)
+      result[i] = (keyword == "mass/grains") ? avec->ngrain[i] * grain_mass[i]
+                                             : atom->rmass[i] / grain_mass[i];
+  check_range(keyword, result.data(), true);
+  double *target = (keyword == "mass/grains") ? atom->rmass : avec->ngrain;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) target[i] = result[i];
+}

@@ -1,0 +1,62 @@
+# GoogleTest suites, run by ctest.
+#   tests/unit/*.cpp    LAMMPS-free physics (kernels, closures, drag, FVM ...)   -> sdph_unit_tests
+#   tests/lammps/*.cpp  drive LAMMPS through its C++ API, one process           -> sdph_lammps_tests
+#   tests/mpi/*.cpp     the same on 2 MPI ranks (mpirun -np 2), e.g. 1 vs 2 ranks -> sdph_mpi_tests
+# Test names carry labels: "fast" unless the test's name contains "Slow".
+find_package(GTest REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+include(GoogleTest)
+
+set(SDPH_TEST_WARNINGS -Wall -Wextra -Werror)
+
+file(GLOB SDPH_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+file(GLOB SDPH_LAMMPS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/*.cpp)
+file(GLOB SDPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
+
+# Physics units without LAMMPS: compiled straight from src/SDPH (files that include no
+# LAMMPS header are listed by the SDPH_PHYSICS_SOURCES glob below: their names do not
+# start with a LAMMPS style prefix).
+file(GLOB SDPH_PHYSICS_SOURCES CONFIGURE_DEPENDS ${SDPH_PACKAGE_DIR}/sdph_*.cpp)
+
+if(SDPH_UNIT_TEST_SOURCES)
+  add_executable(sdph_unit_tests ${SDPH_UNIT_TEST_SOURCES} ${SDPH_PHYSICS_SOURCES})
+  target_include_directories(sdph_unit_tests PRIVATE ${SDPH_PACKAGE_DIR})
+  target_link_libraries(sdph_unit_tests PRIVATE GTest::gtest GTest::gtest_main)
+  target_compile_options(sdph_unit_tests PRIVATE ${SDPH_TEST_WARNINGS})
+  set_target_properties(sdph_unit_tests PROPERTIES CXX_STANDARD 17)
+  gtest_discover_tests(sdph_unit_tests TEST_PREFIX "unit." PROPERTIES LABELS "fast;unit"
+                       DISCOVERY_TIMEOUT 60)
+endif()
+
+add_library(sdph_test_support STATIC ${CMAKE_CURRENT_SOURCE_DIR}/support/lammps_fixture.cpp
+                                     ${CMAKE_CURRENT_SOURCE_DIR}/support/mpi_main.cpp)
+target_include_directories(sdph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(sdph_test_support PUBLIC lammps GTest::gtest MPI::MPI_CXX)
+target_compile_options(sdph_test_support PRIVATE ${SDPH_TEST_WARNINGS})
+set_target_properties(sdph_test_support PROPERTIES CXX_STANDARD 17)
+target_compile_definitions(sdph_test_support PUBLIC
+  SDPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SDPH_LMP_BINARY="$<TARGET_FILE:lmp>")
+
+if(SDPH_LAMMPS_TEST_SOURCES)
+  add_executable(sdph_lammps_tests ${SDPH_LAMMPS_TEST_SOURCES})
+  target_link_libraries(sdph_lammps_tests PRIVATE sdph_test_support)
+  target_compile_options(sdph_lammps_tests PRIVATE ${SDPH_TEST_WARNINGS})
+  set_target_properties(sdph_lammps_tests PROPERTIES CXX_STANDARD 17)
+  gtest_discover_tests(sdph_lammps_tests TEST_PREFIX "lammps." PROPERTIES LABELS "fast;lammps"
+                       DISCOVERY_TIMEOUT 120)
+endif()
+
+if(SDPH_MPI_TEST_SOURCES)
+  add_executable(sdph_mpi_tests ${SDPH_MPI_TEST_SOURCES})
+  target_link_libraries(sdph_mpi_tests PRIVATE sdph_test_support)
+  target_compile_options(sdph_mpi_tests PRIVATE ${SDPH_TEST_WARNINGS})
+  set_target_properties(sdph_mpi_tests PROPERTIES CXX_STANDARD 17)
+  # One ctest entry per source file: its suites run on 2 ranks.
+  foreach(src ${SDPH_MPI_TEST_SOURCES})
+    get_filename_component(stem ${src} NAME_WE)
+    add_test(NAME mpi.${stem}
+             COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
+                     --allow-run-as-root $<TARGET_FILE:sdph_mpi_tests> --sdph-file=${stem})
+    set_tests_properties(mpi.${stem} PROPERTIES LABELS "fast;mpi" PROCESSORS 2 TIMEOUT 900)
+  endforeach()
+endif()

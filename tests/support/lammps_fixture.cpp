@@ -1,0 +1,120 @@
+#include "lammps_fixture.h"
+
+#include "atom.h"
+#include "compute.h"
+#include "exceptions.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+namespace sdph_test {
+
+Lammps make_lammps(MPI_Comm comm, const std::vector<std::string> &extra_args)
+{
+  std::vector<std::string> args = {"sdph_test", "-nocite", "-log", "none"};
+  if (!std::getenv("SDPH_TEST_VERBOSE")) {
+    args.insert(args.end(), {"-echo", "none", "-screen", "none"});
+  }
+  args.insert(args.end(), extra_args.begin(), extra_args.end());
+  std::vector<char *> argv;
+  for (auto &arg : args) argv.push_back(arg.data());
+  return Lammps(new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), comm));
+}
+
+void commands(LAMMPS_NS::LAMMPS *lmp, const std::string &script)
+{
+  std::istringstream lines(script);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#') continue;
+    lmp->input->one(line);
+  }
+}
+
+std::string error_message(const std::function<void()> &action)
+{
+  try {
+    action();
+  } catch (LAMMPS_NS::LAMMPSAbortException &abort) {
+    return abort.message;
+  } catch (LAMMPS_NS::LAMMPSException &error) {
+    return error.message;
+  }
+  return "";
+}
+
+std::map<long, std::vector<double>> gather_atoms(LAMMPS_NS::LAMMPS *lmp,
+                                                 const std::vector<std::string> &properties)
+{
+  std::string names;
+  for (const auto &name : properties) names += " " + name;
+  lmp->input->one("compute sdph_test_gather all property/atom" + names);
+  LAMMPS_NS::Compute *compute = lmp->modify->compute[lmp->modify->find_compute("sdph_test_gather")];
+  compute->compute_peratom();
+
+  const int nvalues = static_cast<int>(properties.size());
+  const int nlocal = lmp->atom->nlocal;
+  std::vector<double> local;
+  local.reserve(static_cast<size_t>(nlocal) * (nvalues + 1));
+  for (int i = 0; i < nlocal; i++) {
+    local.push_back(static_cast<double>(lmp->atom->tag[i]));
+    for (int k = 0; k < nvalues; k++)
+      local.push_back(nvalues == 1 ? compute->vector_atom[i] : compute->array_atom[i][k]);
+  }
+  lmp->input->one("uncompute sdph_test_gather");
+
+  MPI_Comm world = lmp->world;
+  int nprocs = 1;
+  MPI_Comm_size(world, &nprocs);
+  int count = static_cast<int>(local.size());
+  std::vector<int> counts(nprocs), offsets(nprocs, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int p = 1; p < nprocs; p++) offsets[p] = offsets[p - 1] + counts[p - 1];
+  std::vector<double> all(static_cast<size_t>(offsets[nprocs - 1] + counts[nprocs - 1]));
+  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                 MPI_DOUBLE, world);
+
+  std::map<long, std::vector<double>> result;
+  for (size_t i = 0; i < all.size(); i += nvalues + 1)
+    result[static_cast<long>(all[i])] = std::vector<double>(
+        all.begin() + static_cast<long>(i) + 1, all.begin() + static_cast<long>(i) + 1 + nvalues);
+  return result;
+}
+
+std::string source_path(const std::string &relative)
+{
+  return std::string(SDPH_SOURCE_DIR) + "/" + relative;
+}
+
+std::string scratch_dir(const std::string &test_name)
+{
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("sdph_test_" + test_name);
+  if (world_rank() == 0) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return dir.string();
+}
+
+int world_rank()
+{
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  return rank;
+}
+
+int world_size()
+{
+  int size = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  return size;
+}
+
+}    // namespace sdph_test

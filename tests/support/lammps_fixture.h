@@ -1,0 +1,43 @@
+// Helpers for tests that drive LAMMPS through its C++ API.
+#pragma once
+
+#include <mpi.h>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+
+namespace sdph_test {
+
+using Lammps = std::unique_ptr<LAMMPS_NS::LAMMPS>;
+
+// A quiet LAMMPS instance on `comm` (no log, no screen output unless SDPH_TEST_VERBOSE is set).
+Lammps make_lammps(MPI_Comm comm = MPI_COMM_WORLD, const std::vector<std::string> &extra_args = {});
+
+// Run input-script lines (one command per line; blank lines and '#' comments allowed).
+void commands(LAMMPS_NS::LAMMPS *lmp, const std::string &script);
+
+// The message of the LAMMPS error that `action` raises, or "" when it raises none.
+std::string error_message(const std::function<void()> &action);
+
+// Per-atom values of the named LAMMPS per-atom properties (as for compute property/atom,
+// e.g. "x", "vx", "mass", "rho", "theta"), gathered from all ranks on every rank and
+// keyed by atom ID.
+std::map<long, std::vector<double>> gather_atoms(LAMMPS_NS::LAMMPS *lmp,
+                                                 const std::vector<std::string> &properties);
+
+// Path of a file inside the SDPH source tree, and a fresh scratch directory for a test.
+std::string source_path(const std::string &relative);
+std::string scratch_dir(const std::string &test_name);
+
+// Rank and size of MPI_COMM_WORLD.
+int world_rank();
+int world_size();
+
+}    // namespace sdph_test
