@@ -2,7 +2,7 @@
 #   tests/unit/*.cpp    LAMMPS-free physics (kernels, closures, drag, FVM ...)   -> sdph_unit_tests
 #   tests/lammps/*.cpp  drive LAMMPS through its C++ API, one process           -> sdph_lammps_tests
 #   tests/mpi/*.cpp     the same on 2 MPI ranks (mpirun -np 2), e.g. 1 vs 2 ranks -> sdph_mpi_tests
-# Test names carry labels: "fast" unless the test's name contains "Slow".
+# Labels: unit, lammps, mpi, tools (ctest -L NAME).
 find_package(GTest REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 include(GoogleTest)
@@ -13,9 +13,8 @@ file(GLOB SDPH_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/u
 file(GLOB SDPH_LAMMPS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lammps/*.cpp)
 file(GLOB SDPH_MPI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*.cpp)
 
-# Physics units without LAMMPS: compiled straight from src/SDPH (files that include no
-# LAMMPS header are listed by the SDPH_PHYSICS_SOURCES glob below: their names do not
-# start with a LAMMPS style prefix).
+# The LAMMPS-free physics units src/SDPH/sdph_*.cpp (they include no LAMMPS header) are
+# compiled straight into the unit-test program.
 file(GLOB SDPH_PHYSICS_SOURCES CONFIGURE_DEPENDS ${SDPH_PACKAGE_DIR}/sdph_*.cpp)
 
 if(SDPH_UNIT_TEST_SOURCES)
@@ -58,5 +57,16 @@ if(SDPH_MPI_TEST_SOURCES)
              COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
                      --allow-run-as-root $<TARGET_FILE:sdph_mpi_tests> --sdph-file=${stem})
     set_tests_properties(mpi.${stem} PROPERTIES LABELS "fast;mpi" PROCESSORS 2 TIMEOUT 900)
+  endforeach()
+endif()
+
+# Post-processing tools (Python, standard library only for the models).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  file(GLOB SDPH_TOOL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_*.py)
+  foreach(script ${SDPH_TOOL_TESTS})
+    get_filename_component(stem ${script} NAME_WE)
+    add_test(NAME tools.${stem} COMMAND ${Python3_EXECUTABLE} ${script})
+    set_tests_properties(tools.${stem} PROPERTIES LABELS "fast;tools")
   endforeach()
 endif()
