@@ -1,0 +1,19 @@
+// Gas-particle heat transfer closures (PHYSICS.md section 6; Gunn 1978); LAMMPS-free.
+#pragma once
+
+namespace sdph {
+
+// Prandtl number of the gas, Pr = c_p mu / k.
+double prandtl_number(double cp_gas, double mu_gas, double k_gas);
+
+// Gunn (1978) Nusselt number for a grain in a bed of gas fraction alpha_g (0.35..1) at the
+// grain Reynolds number Re = rho_g d |v_g - v_s| / mu_g (T1-19):
+//   Nu = (7 - 10 a + 5 a^2)(1 + 0.7 Re^0.2 Pr^(1/3)) + (1.33 - 2.4 a + 1.2 a^2) Re^0.7 Pr^(1/3)
+double gunn_nusselt(double alpha_g, double reynolds, double prandtl);
+
+// Volumetric interphase heat-transfer coefficient h_gs = 6 k_g alpha_s alpha_g Nu / d^2
+// [W/m^3/K] (T1-18): the heat per unit bed volume is h_gs (T_s - T_g).
+double interphase_heat_coefficient(double alpha_s, double alpha_g, double nusselt, double k_gas,
+                                   double diameter);
+
+}    // namespace sdph
