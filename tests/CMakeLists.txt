@@ -60,9 +60,12 @@ if(SDPH_MPI_TEST_SOURCES)
   endforeach()
 endif()
 
-# Post-processing tools (Python, standard library only for the models).
-find_package(Python3 COMPONENTS Interpreter)
-if(Python3_FOUND)
+# Post-processing tools: Debian's python3, which has python3-numpy and python3-matplotlib
+# (a python3 earlier in PATH, e.g. pyenv's, may lack them).
+find_program(SDPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(SDPH_PYTHON NAMES python3)
+set(Python3_EXECUTABLE ${SDPH_PYTHON})
+if(SDPH_PYTHON)
   file(GLOB SDPH_TOOL_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/test_*.py)
   foreach(script ${SDPH_TOOL_TESTS})
     get_filename_component(stem ${script} NAME_WE)

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Phenomenological models of bubble formation at a single orifice, 2-D bed (per unit depth).
 
 Both models take the bubble as a circle of area A growing at the orifice and rising under
