@@ -54,10 +54,10 @@ def main(argv=None):
         alpha_g = 1.0 - frame[args.rho_column] / args.rho_s
         tri = mtri.Triangulation(frame["x"], frame["y"])
         image = ax.tricontourf(tri, alpha_g, levels=np.linspace(0.3, 1.0, 15), cmap="viridis")
-        try:
+        if alpha_g.min() < args.contour < alpha_g.max():
             ax.tricontour(tri, alpha_g, levels=[args.contour], colors="w", linewidths=0.8)
-        except ValueError:
-            pass
+        ax.set_xlim(frame.box[0])
+        ax.set_ylim(frame.box[1])
         ax.set_title(f"t = {frame.timestep * args.dt:.2f} s")
         ax.set_aspect("equal")
         ax.set_xticks([])
