@@ -1,0 +1,74 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SDPH package for LAMMPS: fix wall/penalty, the penalty boundary of the
+   SDPH solids on box faces and region surfaces (PHYSICS.md section 9,
+   doc/fix_wall_penalty.rst).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(wall/penalty,FixWallPenalty);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_WALL_PENALTY_H
+#define LMP_FIX_WALL_PENALTY_H
+
+#include "fix.h"
+#include "sdph_wall_penalty.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class FixWallPenalty : public Fix {
+ public:
+  FixWallPenalty(class LAMMPS *, int, char **);
+  ~FixWallPenalty() override;
+
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ private:
+  struct Wall {
+    std::string name;    // "xlo" ... "zhi", or the region ID
+    bool is_region = false;
+    int dim = 0;               // face walls: axis 0..2
+    int side = 1;              // face walls: +1 for a lo face (normal +axis), -1 for hi
+    double position0 = 0.0;    // face walls: position at time0
+    std::string region_id;     // region walls
+    class Region *region = nullptr;
+  };
+
+  std::vector<Wall> walls;
+  sdph::wall_penalty::Parameters params;
+  double h_keyword;    // smoothing length given with keyword h (0 = from the pair)
+  bool noslip;         // tangential noslip (default) or freeslip
+  bool eps_t_given;
+  double wall_velocity[3];    // keyword vwall: velocity of every wall of this fix
+  double time0;               // simulation time at which face walls were at position0
+
+  // Per-step results on this rank, summed over ranks on demand.
+  std::vector<double> force_on_walls;    // 3 per wall: force exerted on the wall
+  std::vector<double> force_on_walls_all;
+  double beyond_local, beyond_all;    // group atoms on the wrong side of a wall
+  bool reduced;
+  double dissipated_local;    // cumulative, this rank (restart: rank 0)
+  double kick_fraction;       // of dt the current force is applied for
+
+  double current_time() const;
+  double face_position(const Wall &wall, double time) const;
+  void find_smoothing_length();
+  void reduce();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
