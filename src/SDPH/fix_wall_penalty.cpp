@@ -39,8 +39,9 @@ int face_index(const char *word)
 /* ---------------------------------------------------------------------- */
 
 FixWallPenalty::FixWallPenalty(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), h_keyword(0.0), noslip(true), eps_t_given(false), time0(0.0),
-    beyond_local(0.0), beyond_all(0.0), reduced(false), dissipated_local(0.0), kick_fraction(1.0)
+    Fix(lmp, narg, arg), h_keyword(0.0), noslip(true), eps_t_given(false), clock_time(0.0),
+    clock_step(0), beyond_local(0.0), beyond_all(0.0), reduced(false), dissipated_local(0.0),
+    kick_fraction(1.0)
 {
   const std::string cmd = "fix wall/penalty";
   wall_velocity[0] = wall_velocity[1] = wall_velocity[2] = 0.0;
@@ -153,7 +154,7 @@ FixWallPenalty::FixWallPenalty(LAMMPS *lmp, int narg, char **arg) :
 
   force_on_walls.assign(3 * walls.size(), 0.0);
   force_on_walls_all.assign(3 * walls.size(), 0.0);
-  time0 = current_time();
+  clock_step = update->ntimestep;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -223,17 +224,23 @@ void FixWallPenalty::setup(int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   Simulation time, continuous across changes of the time step.
+   Time elapsed since the fix was defined, summed step by step (so that it
+   follows changes of the time step and survives restarts: LAMMPS 29Sep2021
+   does not keep the simulation time in restart files).
 ------------------------------------------------------------------------- */
 
-double FixWallPenalty::current_time() const
+double FixWallPenalty::elapsed_time()
 {
-  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+  if (update->ntimestep != clock_step) {
+    clock_time += (update->ntimestep - clock_step) * update->dt;
+    clock_step = update->ntimestep;
+  }
+  return clock_time;
 }
 
 double FixWallPenalty::face_position(const Wall &wall, double time) const
 {
-  return wall.position0 + wall_velocity[wall.dim] * (time - time0);
+  return wall.position0 + wall_velocity[wall.dim] * time;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -249,7 +256,7 @@ void FixWallPenalty::post_force(int vflag)
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
-  const double time = current_time();
+  const double time = elapsed_time();
   const double range = 2.0 * params.h;
 
   v_init(vflag);
@@ -272,6 +279,9 @@ void FixWallPenalty::post_force(int vflag)
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    if (!std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2]))
+      error->one(FLERR, "fix wall/penalty: non-finite position or velocity of atom {} at step {}",
+                 atom->tag[i], update->ntimestep);
     const double m = rmass ? rmass[i] : mass[type[i]];
     double total[3] = {0.0, 0.0, 0.0};
     bool beyond = false;
@@ -380,17 +390,17 @@ double FixWallPenalty::compute_vector(int n)
 }
 
 /* ----------------------------------------------------------------------
-   restart: the dissipated energy and the time origin of moving faces
+   restart: the dissipated energy and the clock of moving faces
 ------------------------------------------------------------------------- */
 
 void FixWallPenalty::write_restart(FILE *fp)
 {
   double dissipated = compute_scalar();
   if (comm->me == 0) {
-    double list[2] = {dissipated, time0};
+    double list[3] = {dissipated, clock_time, static_cast<double>(clock_step)};
     int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 2, fp);
+    fwrite(list, sizeof(double), 3, fp);
   }
 }
 
@@ -398,5 +408,6 @@ void FixWallPenalty::restart(char *buf)
 {
   auto *list = reinterpret_cast<double *>(buf);
   dissipated_local = comm->me == 0 ? list[0] : 0.0;
-  time0 = list[1];
+  clock_time = list[1];
+  clock_step = static_cast<bigint>(list[2]);
 }

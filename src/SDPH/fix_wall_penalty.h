@@ -41,7 +41,7 @@ class FixWallPenalty : public Fix {
     bool is_region = false;
     int dim = 0;               // face walls: axis 0..2
     int side = 1;              // face walls: +1 for a lo face (normal +axis), -1 for hi
-    double position0 = 0.0;    // face walls: position at time0
+    double position0 = 0.0;    // face walls: position when the fix was defined
     std::string region_id;     // region walls
     class Region *region = nullptr;
   };
@@ -52,7 +52,8 @@ class FixWallPenalty : public Fix {
   bool noslip;         // tangential noslip (default) or freeslip
   bool eps_t_given;
   double wall_velocity[3];    // keyword vwall: velocity of every wall of this fix
-  double time0;               // simulation time at which face walls were at position0
+  double clock_time;          // time elapsed since the fix was defined, at step clock_step
+  bigint clock_step;
 
   // Per-step results on this rank, summed over ranks on demand.
   std::vector<double> force_on_walls;    // 3 per wall: force exerted on the wall
@@ -62,7 +63,7 @@ class FixWallPenalty : public Fix {
   double dissipated_local;    // cumulative, this rank (restart: rank 0)
   double kick_fraction;       // of dt the current force is applied for
 
-  double current_time() const;
+  double elapsed_time();
   double face_position(const Wall &wall, double time) const;
   void find_smoothing_length();
   void reduce();

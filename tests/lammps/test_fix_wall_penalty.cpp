@@ -1,0 +1,518 @@
+// fix wall/penalty (PHYSICS.md section 9): impacts, slip, range, region walls, moving
+// walls, a resting bed, energy bookkeeping, virial, restart and bad input.
+#include "lammps_fixture.h"
+
+#include "atom.h"
+#include "fix.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "sdph_wall_penalty.h"
+#include "update.h"
+#include "variable.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+using namespace sdph_test;
+namespace wp = sdph::wall_penalty;
+
+namespace {
+
+constexpr double h = 8.55e-3;    // the paper's smoothing length
+constexpr double g = 9.81;
+constexpr double dt = 1e-5;
+
+LAMMPS_NS::Fix *fix_of(LAMMPS_NS::LAMMPS *lmp, const std::string &id)
+{
+  const int index = lmp->modify->find_fix(id);
+  EXPECT_GE(index, 0) << "fix " << id;
+  return lmp->modify->fix[index];
+}
+
+// One sphere of the paper's particle size (d = 5.7 mm, 3060 kg/m3) in a 3-D box whose
+// floor (z = 0) is a penalty wall.
+std::string num(double value)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", value);
+  return buffer;
+}
+
+std::string sphere_scene(double z0, const std::string &wall_args,
+                         const std::string &before_wall = "")
+{
+  return "units si\natom_style sphere\natom_modify map array\nboundary p p f\n"
+         "region box block -0.05 0.05 -0.05 0.05 -0.05 2\ncreate_box 1 box\n"
+         "create_atoms 1 single 0 0 " +
+      num(z0) +
+      " units box\nset atom 1 diameter 0.0057 density 3060\n"
+      "fix n all nve\ntimestep 1e-5\nthermo_modify lost ignore\n" +
+      before_wall + "fix w all wall/penalty " + wall_args + "\n";
+}
+
+double atom_mass(LAMMPS_NS::LAMMPS *lmp)
+{
+  return lmp->atom->rmass ? lmp->atom->rmass[0] : lmp->atom->mass[lmp->atom->type[0]];
+}
+
+double kinetic(LAMMPS_NS::LAMMPS *lmp)
+{
+  const double *v = lmp->atom->v[0];
+  return 0.5 * atom_mass(lmp) * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+struct DropResult {
+  double min_distance = 1e300;     // closest approach to the wall after impact
+  double max_energy_rise = 0.0;    // largest increase of (kinetic + gravity) between samples
+  double max_rebound = 0.0;        // largest upward velocity after first contact
+  double energy_balance = 0.0;     // |E_mech + dissipated - E_0| / E_0 at the end
+  double final_speed = 0.0;
+};
+
+// Drops the particle (axis `up` = 1 (y, 2-D) or 2 (z, 3-D), wall at 0) from the height
+// that gives impact speed `speed` when it reaches the wall's range 2h, then follows it for
+// `after` seconds, sampling every 10 steps.
+DropResult drop(LAMMPS_NS::LAMMPS *lmp, int up, double speed, double after)
+{
+  const double fall = speed * speed / (2 * g);
+  const double steps = (std::sqrt(2 * fall / g) + after) / dt;
+  DropResult result;
+  auto mechanical = [&] {
+    return kinetic(lmp) + atom_mass(lmp) * g * lmp->atom->x[0][up];
+  };
+  const double e0 = mechanical();
+  double previous = e0;
+  bool contact = false;
+  for (int chunk = 0; chunk < steps / 10; chunk++) {
+    commands(lmp, "run 10 pre no post no");
+    const double z = lmp->atom->x[0][up], vz = lmp->atom->v[0][up];
+    const double e = mechanical();
+    result.max_energy_rise = std::max(result.max_energy_rise, (e - previous) / e0);
+    previous = e;
+    if (z < 2 * h) contact = true;
+    if (contact) {
+      result.min_distance = std::min(result.min_distance, z);
+      result.max_rebound = std::max(result.max_rebound, vz);
+    }
+  }
+  const double dissipated = fix_of(lmp, "w")->compute_scalar();
+  result.energy_balance = std::fabs(mechanical() + dissipated - e0) / e0;
+  result.final_speed = std::sqrt(2 * kinetic(lmp) / atom_mass(lmp));
+  return result;
+}
+
+}    // namespace
+
+// PHYSICS.md 9: a particle dropped on the floor at 0.1 to 5 m/s is stopped by the penalty
+// before it reaches the wall, never gains energy, never bounces, and the energy it loses
+// is what the fix reports as dissipated.
+TEST(FixWallPenalty, DroppedSphereStopsAboveTheFloorWithoutGainingEnergy)
+{
+  for (double speed : {0.1, 0.5, 1.0, 2.0, 5.0}) {
+    const double z0 = 2 * h + speed * speed / (2 * g);
+    auto lmp = make_lammps();
+    commands(lmp.get(),
+             sphere_scene(z0, "zlo 0.0 h 0.00855 eps 1000") +
+                 "fix g all gravity 9.81 vector 0 0 -1");
+    const auto r = drop(lmp.get(), 2, speed, 0.1);
+    SCOPED_TRACE("impact speed " + std::to_string(speed));
+    std::printf("[ measured ] 3-D drop at %.1f m/s: closest approach %.3f h, energy balance "
+                "%.2e, max energy rise %.2e, final speed %.2e m/s\n",
+                speed, r.min_distance / h, r.energy_balance, r.max_energy_rise, r.final_speed);
+    // The wall is never crossed, nor even approached closer than h (3-D, eps = 1e3 m/s:
+    // the penalty can remove 1.4 eps = 1400 m/s over 2h; a 5 m/s impact is stopped near
+    // 1.37 h, then the particle creeps down at g / (eps K(d))).
+    EXPECT_GT(r.min_distance, 1.0 * h);
+    EXPECT_LE(r.max_energy_rise, 1e-12);
+    EXPECT_LE(r.max_rebound, 0.0);
+    EXPECT_LT(r.energy_balance, 1e-3);
+    EXPECT_LT(r.final_speed, 0.01);
+    // The floor carries the particle's weight (force on the wall points down).
+    const double weight = atom_mass(lmp.get()) * g;
+    EXPECT_NEAR(fix_of(lmp.get(), "w")->compute_vector(2), -weight, 0.01 * weight);
+    EXPECT_EQ(fix_of(lmp.get(), "w")->compute_vector(3), 0.0) << "atoms beyond the wall";
+  }
+}
+
+// The same in 2-D with an SDPH particle (per unit depth) and the wall at EDGE.
+TEST(FixWallPenalty, DroppedSDPHParticleIn2DStopsAboveTheFloor)
+{
+  for (double speed : {0.1, 1.0, 5.0}) {
+    const double y0 = 2 * h + speed * speed / (2 * g);
+    auto lmp = make_lammps();
+    commands(lmp.get(),
+             "units si\ndimension 2\natom_style sdph\natom_modify map array\n"
+             "boundary p f p\nregion box block -0.05 0.05 0 2 -0.5 0.5\n"
+             "create_box 1 box\ncreate_atoms 1 single 0 " +
+                 num(y0) +
+                 " 0 units box\nset_sdph all mass 0.05468 rho 1683 dmean 285e-6\n"
+                 "fix n all nve\nfix g all gravity 9.81 vector 0 -1 0\n"
+                 "timestep 1e-5\nfix w all wall/penalty ylo EDGE h 0.00855\n");
+    const auto r = drop(lmp.get(), 1, speed, 0.1);
+    SCOPED_TRACE("impact speed " + std::to_string(speed));
+    std::printf("[ measured ] 2-D SDPH drop at %.1f m/s: closest approach %.3f h, energy "
+                "balance %.2e, max energy rise %.2e\n",
+                speed, r.min_distance / h, r.energy_balance, r.max_energy_rise);
+    // 2-D: capacity (15/7) eps; a 5 m/s impact stops near 1.45 h.
+    EXPECT_GT(r.min_distance, 1.0 * h);
+    EXPECT_LE(r.max_energy_rise, 1e-12);
+    EXPECT_LE(r.max_rebound, 0.0);
+    EXPECT_LT(r.energy_balance, 1e-3);
+    const double weight = 0.05468 * g;
+    EXPECT_NEAR(fix_of(lmp.get(), "w")->compute_vector(1), -weight, 0.01 * weight);
+  }
+}
+
+// No-slip: at a fixed distance d (no gravity, v.n = 0) the tangential velocity decays as
+// exp(-eps_t K(d) t) exactly (exponential stepping); free-slip leaves it unchanged.
+TEST(FixWallPenalty, SlidingDeceleratesOnNoSlipAndKeepsSpeedOnFreeSlip)
+{
+  const double d = 0.9 * h;
+  const int steps = 150;
+  auto noslip = make_lammps();
+  commands(noslip.get(),
+           sphere_scene(d, "zlo 0.0 h 0.00855 eps 1000 eps_t 20") +
+               "velocity all set 1.0 0.5 0 units box\nrun 150");
+  const double rate = 20.0 * wp::wall_kernel(d, h, 3);
+  const double expected = std::exp(-rate * steps * dt);
+  ASSERT_LT(expected, 0.5) << "the test must see a clear deceleration";
+  // Exact per step for the half-step velocity; the full-step velocity differs by
+  // O((k dt)^2) = 2e-5 (half kicks at the ends).
+  EXPECT_NEAR(noslip->atom->v[0][0], 1.0 * expected, 1e-4 * expected);
+  EXPECT_NEAR(noslip->atom->v[0][1], 0.5 * expected, 1e-4 * expected);
+  EXPECT_EQ(noslip->atom->v[0][2], 0.0);
+  EXPECT_EQ(noslip->atom->x[0][2], d);
+
+  // Free slip, and gravity pressing the particle onto the wall: the normal penalty holds it
+  // and the tangential velocity is kept (within 1 %; in fact exactly).
+  auto freeslip = make_lammps();
+  commands(freeslip.get(),
+           sphere_scene(d, "zlo 0.0 h 0.00855 eps 1000 tangential freeslip") +
+               "fix g all gravity 9.81 vector 0 0 -1\n"
+               "velocity all set 1.0 0.5 0 units box\nrun 20000");
+  EXPECT_NEAR(freeslip->atom->v[0][0], 1.0, 0.01);
+  std::printf("[ measured ] sliding: no-slip vx %.6f (analytic %.6f), free-slip vx %.15f\n",
+              noslip->atom->v[0][0], expected, freeslip->atom->v[0][0]);
+  EXPECT_NEAR(freeslip->atom->v[0][1], 0.5, 0.005);
+  EXPECT_GT(freeslip->atom->x[0][2], 0.5 * h);
+  EXPECT_LT(freeslip->atom->x[0][2], d) << "gravity must have pressed it towards the wall";
+
+  // No-slip with gravity: the particle slides to a stop.
+  auto stop = make_lammps();
+  commands(stop.get(),
+           sphere_scene(d, "zlo 0.0 h 0.00855") +
+               "fix g all gravity 9.81 vector 0 0 -1\n"
+               "velocity all set 1.0 0.5 0 units box\nrun 20000");
+  EXPECT_LT(std::fabs(stop->atom->v[0][0]), 1e-3);
+}
+
+// Beyond 2h from every wall the fix adds exactly nothing, whatever the velocity.
+TEST(FixWallPenalty, ParticlesBeyondTwoHFeelExactlyZeroForce)
+{
+  // Atom 1 just beyond 2h = 0.0171 above zlo, atom 2 far from everything, atom 3 just
+  // beyond 2h inside a cylinder of radius 0.08 (0.0628 from its axis), atom 4 inside 2h of
+  // the floor (control); all move towards their wall.
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           "units si\natom_style sphere\natom_modify map array\nboundary f f f\n"
+           "region box block 0 0.2 0 0.2 0 0.2\ncreate_box 1 box\n"
+           "region cyl cylinder z 0.1 0.1 0.08 EDGE EDGE\n"
+           "create_atoms 1 single 0.1 0.1 0.01711 units box\n"
+           "create_atoms 1 single 0.1 0.1 0.1 units box\n"
+           "create_atoms 1 single 0.1 0.0372 0.1 units box\n"
+           "create_atoms 1 single 0.1 0.1 0.0170 units box\n"
+           "set type 1 diameter 0.0057 density 3060\n"
+           "group cyl id 3\ngroup faces id 1 2 4\n"
+           "velocity faces set 0 0 -3 units box\nvelocity cyl set 0 -3 0 units box\n"
+           "fix w faces wall/penalty zlo 0.0 h 0.00855\n"
+           "fix c cyl wall/penalty region cyl h 0.00855\n"
+           "run 0");
+  auto f = gather_atoms(lmp.get(), {"fx", "fy", "fz"});
+  for (long id : {1L, 2L, 3L})
+    for (int k = 0; k < 3; k++) EXPECT_EQ(f[id][k], 0.0) << "atom " << id << " component " << k;
+  EXPECT_GT(f[4][2], 0.0) << "control atom inside 2h must be pushed";
+  EXPECT_EQ(fix_of(lmp.get(), "c")->compute_vector(1), 0.0);
+  EXPECT_EQ(fix_of(lmp.get(), "w")->compute_vector(2), -f[4][2]);
+}
+
+// A region wall acts as a face wall: a plane region and the zlo face give the same
+// trajectory; an inclined plane and a cylinder give the face wall's force rotated into
+// their normal.
+TEST(FixWallPenalty, RegionWallsActLikeFaceWalls)
+{
+  const std::string drop_script = "fix g all gravity 9.81 vector 0 0 -1\n"
+                                  "velocity all set 0.3 0 -2 units box\nrun 3000";
+  auto face = make_lammps();
+  commands(face.get(), sphere_scene(0.02, "zlo 0.0 h 0.00855") + drop_script);
+  auto plane = make_lammps();
+  commands(plane.get(),
+           "region floor plane 0 0 0 0 0 1\n" + sphere_scene(0.02, "region floor h 0.00855") +
+               drop_script);
+  for (int k = 0; k < 3; k++) {
+    EXPECT_NEAR(plane->atom->x[0][k], face->atom->x[0][k], 1e-13);
+    EXPECT_NEAR(plane->atom->v[0][k], face->atom->v[0][k], 1e-11);
+  }
+  ASSERT_LT(face->atom->x[0][2], 2 * h) << "the particle must have reached the wall";
+
+  // Particles at distances d from an inclined plane (normal (1,0,1)/sqrt 2) and from the
+  // inside of a cylinder (axis z, radius R), moving towards the wall with normal speed u
+  // and tangential speed w: the force equals that of a face wall at distance d.
+  auto regions = make_lammps();
+  commands(regions.get(),
+           "units si\natom_style sphere\natom_modify map array\nboundary f f f\n"
+           "region box block -1 1 -1 1 -1 1\ncreate_box 1 box\n"
+           "region slope plane 0 0 0 1 0 1\nregion drum cylinder z 0 0 0.5 EDGE EDGE\n");
+  for (int id = 1; id <= 8; id++) {
+    const double d = 0.002 * id;
+    const double on_slope = d / std::sqrt(2.0);
+    commands(regions.get(),
+             "create_atoms 1 single " + num(-0.3 + on_slope) + " 0.1 " + num(0.3 + on_slope) +
+                 " units box");
+  }
+  for (int id = 9; id <= 16; id++) {
+    const double d = 0.002 * (id - 8);
+    commands(regions.get(), "create_atoms 1 single " + num(0.5 - d) + " 0 0.2 units box");
+  }
+  commands(regions.get(),
+           "set type 1 diameter 0.0057 density 3060\ngroup slope id 1:8\ngroup drum id 9:16\n"
+           "variable u atom -0.5*(1+(id-1)%8)\nvariable w atom 0.1*(1+(id-1)%8)\n"
+           "variable sx atom (v_u+v_w)/sqrt(2)\nvariable sz atom (v_u-v_w)/sqrt(2)\n"
+           "velocity slope set v_sx 0 v_sz units box\n"
+           "variable dx atom -v_u\nvariable dy atom v_w\n"
+           "velocity drum set v_dx v_dy 0 units box\n"
+           "fix a slope wall/penalty region slope h 0.00855 eps_t 300\n"
+           "fix b drum wall/penalty region drum h 0.00855 eps_t 300\nrun 0");
+  auto f = gather_atoms(regions.get(), {"fx", "fy", "fz", "mass", "x", "y", "z"});
+  wp::Parameters p;
+  p.h = h;
+  p.eps = 1000;
+  p.eps_tangential = 300;
+  for (int k = 1; k <= 16; k++) {
+    const int j = (k - 1) % 8 + 1;
+    const double d = 0.002 * j, u = -0.5 * j, w = 0.1 * j;
+    const double vface[3] = {w, 0.0, u}, n[3] = {0, 0, 1};
+    double a[3];
+    // The first force of a run is evaluated at the setup with a half kick; the fix uses
+    // update->dt for the exponential stepping.
+    wp::wall_acceleration(vface, n, d, regions->update->dt, p, a);
+    const double m = f[k][3];
+    double fn, ft;
+    if (k <= 8) {
+      fn = (f[k][0] + f[k][2]) / std::sqrt(2.0);
+      ft = (f[k][0] - f[k][2]) / std::sqrt(2.0);
+    } else {
+      fn = -f[k][0];
+      ft = f[k][1];
+    }
+    SCOPED_TRACE("atom " + std::to_string(k));
+    ASSERT_GT(std::fabs(m * a[2]), 0.0);
+    EXPECT_NEAR(fn, m * a[2], 1e-9 * std::fabs(m * a[2]));
+    EXPECT_NEAR(ft, m * a[0], 1e-9 * std::fabs(m * a[0]));
+  }
+}
+
+// Moving walls: a piston (a moving plane region, or the zlo face with vwall) drives a
+// resting particle ahead of it at its own speed and never passes it.
+TEST(FixWallPenalty, MovingWallsPushParticlesAtTheirSpeed)
+{
+  const double speed = 0.2;
+  auto face = make_lammps();
+  commands(face.get(), sphere_scene(0.015, "zlo 0.0 h 0.00855 vwall 0 0 0.2") + "run 20000");
+  auto region = make_lammps();
+  commands(region.get(),
+           sphere_scene(0.015, "region piston h 0.00855",
+                        "variable zp equal 0.2*time\n"
+                        "region piston plane 0 0 0 0 0 1 move NULL NULL v_zp\n") +
+               "run 20000");
+  for (auto *lmp : {face.get(), region.get()}) {
+    const double wall = speed * 20000 * dt;
+    EXPECT_NEAR(lmp->atom->v[0][2], speed, 0.01 * speed);
+    EXPECT_GT(lmp->atom->x[0][2] - wall, 0.5 * h);
+    EXPECT_LT(lmp->atom->x[0][2] - wall, 2 * h);
+    EXPECT_EQ(fix_of(lmp, "w")->compute_vector(3), 0.0);
+  }
+  EXPECT_NEAR(region->atom->x[0][2], face->atom->x[0][2], 1e-3 * h);
+
+  // A wall moving along itself drags a particle next to it (no-slip) up to its speed.
+  auto belt = make_lammps();
+  commands(belt.get(), sphere_scene(0.009, "zlo 0.0 h 0.00855 vwall 0.2 0 0") + "run 20000");
+  EXPECT_NEAR(belt->atom->v[0][0], speed, 1e-3 * speed);
+  EXPECT_EQ(belt->atom->x[0][2], 0.009);
+}
+
+// A bed of DEM spheres (gran/hooke, pair sdph/ktgf is not available yet) settles on the
+// floor; the floor then carries the bed's weight.
+TEST(FixWallPenalty, SettledBedLoadsTheFloorWithItsWeight)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           "units si\natom_style sphere\natom_modify map array\nboundary p p f\n"
+           "comm_modify vel yes\nlattice sc 0.006\n"
+           "region box block 0 4 0 4 0 12\ncreate_box 1 box\n"
+           "region fill block 0 4 0 4 0.5 6.5\ncreate_atoms 1 region fill\n"
+           "set type 1 diameter 0.0057 density 3060\n"
+           "displace_atoms all random 0.0003 0.0003 0 4928 units box\n"
+           "pair_style gran/hooke 2000 NULL 5000 NULL 0.5 1\npair_coeff * *\n"
+           "neighbor 0.001 bin\nfix n all nve/sphere\nfix g all gravity 9.81 vector 0 0 -1\n"
+           "fix w all wall/penalty zlo 0.0 h 0.00285\n"
+           "timestep 2e-5\n"
+           "fix load all ave/time 1 5000 5000 f_w[3]\n"
+           "run 25000");
+  double weight = 0.0;
+  for (int i = 0; i < lmp->atom->nlocal; i++) weight += lmp->atom->rmass[i] * g;
+  const double load = -fix_of(lmp.get(), "load")->compute_scalar();
+  EXPECT_NEAR(load, weight, 0.02 * weight) << "mean floor force over the last 0.1 s";
+  std::printf("[ measured ] bed of %d spheres: floor load %.6e N, weight %.6e N, ratio %.5f\n",
+              lmp->atom->nlocal, load, weight, load / weight);
+  double zmin = 1e300, vmax = 0.0;
+  for (int i = 0; i < lmp->atom->nlocal; i++) {
+    zmin = std::min(zmin, lmp->atom->x[i][2]);
+    const double *v = lmp->atom->v[i];
+    vmax = std::max(vmax, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+  }
+  EXPECT_GT(zmin, 0.0) << "no sphere crossed the floor";
+  EXPECT_LT(vmax, 0.01) << "the bed has settled";
+  std::printf("[ measured ] bed: lowest centre %.3f h_wall above the floor, max speed %.2e m/s\n",
+              zmin / 0.00285, vmax);
+}
+
+// Energy: the dissipated energy (scalar, ecouple) closes the balance
+// kinetic + gravity + dissipated = const; fix_modify energy is refused (no potential).
+TEST(FixWallPenalty, DissipatedEnergyIsTheCouplingEnergy)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           sphere_scene(0.05, "zlo 0.0 h 0.00855") +
+               "fix g all gravity 9.81 vector 0 0 -1\nfix_modify g energy yes\n"
+               "variable k equal 0.5*mass[1]*(vx[1]^2+vy[1]^2+vz[1]^2)\n"
+               "variable total equal v_k+pe+ecouple\n"
+               "thermo_style custom step pe ecouple v_total\nrun 0");
+  const double before = lmp->input->variable->compute_equal("v_total");
+  commands(lmp.get(), "velocity all set 0.5 0 -1 units box\nrun 30000");
+  const double ek0 = 0.5 * atom_mass(lmp.get()) * 1.25;
+  const double after = lmp->input->variable->compute_equal("v_total");
+  EXPECT_NEAR(after, before + ek0, 1e-3 * ek0);
+  std::printf("[ measured ] energy: (ke + pe + ecouple) change %.3e of the kinetic energy given\n",
+              (after - before - ek0) / ek0);
+  EXPECT_GT(fix_of(lmp.get(), "w")->compute_scalar(), 0.9 * ek0);
+  EXPECT_NE(error_message([&] {
+              commands(lmp.get(), "fix_modify w energy yes");
+            }).find("Illegal fix_modify command"),
+            std::string::npos);
+}
+
+// Virial: the wall's contribution is F (x) (atom - wall point), in the pressure with
+// fix_modify virial yes.
+TEST(FixWallPenalty, VirialIsForceTimesDistance)
+{
+  const double d = 0.01;
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           sphere_scene(d, "zlo 0.0 h 0.00855 eps_t 300") +
+               "fix_modify w virial yes\nvelocity all set 0.2 0 -0.4 units box\n"
+               "compute p all pressure NULL virial\n"
+               "variable pzz equal c_p[3]*vol\nvariable pxz equal c_p[5]*vol\n"
+               "thermo_style custom step v_pzz v_pxz\nrun 0");
+  const double fz = lmp->atom->f[0][2], fx = lmp->atom->f[0][0];
+  ASSERT_GT(fz, 0.0);
+  EXPECT_NEAR(lmp->input->variable->compute_equal("v_pzz"), fz * d, 1e-12 * fz * d);
+  EXPECT_NEAR(lmp->input->variable->compute_equal("v_pxz"), fx * d, 1e-12 * std::fabs(fx * d));
+}
+
+// Restart keeps the dissipated energy and the time origin of moving faces: a run split by
+// write_restart / read_restart equals the uninterrupted run.
+TEST(FixWallPenalty, RestartContinuesMovingWallAndEnergy)
+{
+  const std::string dir = scratch_dir("wall_restart");
+  const std::string wall = "fix w all wall/penalty zlo 0.0 h 0.00855 vwall 0.05 0 0.2\n";
+  auto whole = make_lammps();
+  commands(whole.get(),
+           sphere_scene(0.015, "zlo 0.0 h 0.00855 vwall 0.05 0 0.2") +
+               "fix g all gravity 9.81 vector 0 0 -1\nrun 3000\n"
+               "write_restart " +
+               dir + "/wall.restart\nrun 3000");
+  auto resumed = make_lammps();
+  commands(resumed.get(),
+           "read_restart " + dir + "/wall.restart\nfix n all nve\n" + wall +
+               "fix g all gravity 9.81 vector 0 0 -1\nrun 3000");
+  for (int k = 0; k < 3; k++) {
+    EXPECT_EQ(resumed->atom->x[0][k], whole->atom->x[0][k]);
+    EXPECT_EQ(resumed->atom->v[0][k], whole->atom->v[0][k]);
+  }
+  EXPECT_DOUBLE_EQ(fix_of(resumed.get(), "w")->compute_scalar(),
+                   fix_of(whole.get(), "w")->compute_scalar());
+  // The piston does work on the particle: the energy the atoms lose to it is negative.
+  EXPECT_LT(fix_of(whole.get(), "w")->compute_scalar(), 0.0);
+}
+
+TEST(FixWallPenalty, BadInputGivesNamedErrors)
+{
+  auto error_of = [](const std::string &script) {
+    auto lmp = make_lammps();
+    return error_message([&] {
+      commands(lmp.get(), script);
+    });
+  };
+  const std::string box = "units si\natom_style sphere\nboundary p p f\n"
+                          "region b block 0 1 0 1 0 1\ncreate_box 1 b\n"
+                          "create_atoms 1 single 0.5 0.5 0.5 units box\n";
+  auto expect_error = [&](const std::string &lines, const std::string &message) {
+    const std::string error = error_of(box + lines);
+    EXPECT_NE(error.find(message), std::string::npos) << lines << "\ngave: " << error;
+  };
+  expect_error("fix w all wall/penalty zmid 0.0 h 0.01",
+               "fix wall/penalty: unknown wall or keyword zmid");
+  expect_error("fix w all wall/penalty region nowhere h 0.01",
+               "fix wall/penalty: region nowhere does not exist");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 eps 0", "fix wall/penalty: eps must be > 0");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 eps -5", "fix wall/penalty: eps must be > 0");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0", "fix wall/penalty: h must be > 0");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 eps_t 0",
+               "fix wall/penalty: eps_t must be > 0");
+  expect_error("fix w all wall/penalty xlo 0.0 h 0.01",
+               "fix wall/penalty: wall xlo is in a periodic dimension");
+  expect_error("fix w all wall/penalty zlo 0.0 zlo 0.1 h 0.01",
+               "fix wall/penalty: wall zlo given twice");
+  expect_error("fix w all wall/penalty h 0.01", "fix wall/penalty: no wall given");
+  expect_error("fix w all wall/penalty zlo", "fix wall/penalty: missing value for zlo");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 vwall 1 2",
+               "fix wall/penalty: missing value for vwall");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 tangential sticky",
+               "fix wall/penalty: tangential must be noslip or freeslip, not sticky");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 tangential freeslip eps_t 3",
+               "fix wall/penalty: eps_t is meaningless with tangential freeslip");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 stepping rk4",
+               "fix wall/penalty: stepping must be exponential or explicit, not rk4");
+  expect_error("fix w all wall/penalty zlo 0.0 h abc", "Expected floating point parameter");
+  expect_error("fix w all wall/penalty zlo 0.0\nfix n all nve\nrun 0",
+               "fix wall/penalty: keyword h is required unless pair_style sdph/ktgf provides it");
+  expect_error("region c sphere 0.5 0.5 0.5 0.1\nfix w all wall/penalty region c h 0.01\n"
+               "region c delete\nfix n all nve\nrun 0",
+               "fix wall/penalty: region c does not exist");
+  EXPECT_NE(error_of("units si\ndimension 2\natom_style sphere\nboundary p f p\n"
+                     "region b block 0 1 0 1 -0.5 0.5\ncreate_box 1 b\n"
+                     "fix w all wall/penalty zlo 0.0 h 0.01")
+                .find("fix wall/penalty: wall zlo needs a 3-D simulation"),
+            std::string::npos);
+  EXPECT_NE(error_of("units si\ndimension 2\natom_style sphere\nboundary p f p\n"
+                     "region b block 0 1 0 1 -0.5 0.5\ncreate_box 1 b\n"
+                     "fix w all wall/penalty ylo 0.0 h 0.01 vwall 0 0 1")
+                .find("fix wall/penalty: vwall must have a zero z component in 2-D"),
+            std::string::npos);
+}
+
+// A non-finite velocity stops the run with an error naming the fix and the atom.
+TEST(FixWallPenalty, NonFiniteForceStopsTheRun)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), sphere_scene(0.01, "zlo 0.0 h 0.00855"));
+  lmp->atom->v[0][2] = NAN;
+  EXPECT_NE(error_message([&] {
+              commands(lmp.get(), "run 1");
+            }).find("fix wall/penalty: non-finite position or velocity of atom 1"),
+            std::string::npos);
+}
