@@ -1,0 +1,101 @@
+// fix wall/penalty on 2 ranks: spheres thrown at the six faces of a box and at a spherical
+// obstacle (region side out) migrate between ranks; 1 rank and 2 ranks agree (per-atom
+// wall forces bit for bit, the summed wall forces and dissipated energy to round-off).
+#include "lammps_fixture.h"
+
+#include "fix.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace sdph_test;
+
+namespace {
+
+const char *build_script = R"(
+units si
+atom_style sphere
+atom_modify map array
+boundary f f f
+region box block 0 0.2 0 0.1 0 0.1 units box
+create_box 1 box
+lattice sc 0.02
+region fill block 0.015 0.185 0.015 0.085 0.015 0.085 units box
+create_atoms 1 region fill
+region hole sphere 0.1 0.05 0.05 0.03 units box
+delete_atoms region hole
+set type 1 diameter 0.0057 density 3060
+variable vx atom 3*sin(1.3*id)
+variable vy atom cos(2*id)
+variable vz atom 0.7*sin(3*id)
+velocity all set v_vx v_vy v_vz units box
+)";
+
+const char *run_script = R"(
+region ball sphere 0.1 0.05 0.05 0.02 side out units box
+neighbor 0.002 bin
+neigh_modify every 1 delay 0 check yes
+fix n all nve
+fix g all gravity 9.81 vector 0 0 -1
+fix w all wall/penalty xlo EDGE xhi EDGE ylo EDGE yhi EDGE zlo EDGE zhi EDGE h 0.00855
+fix b all wall/penalty region ball h 0.00855 eps 500 eps_t 100
+timestep 1e-5
+run 6000
+)";
+
+}    // namespace
+
+TEST(FixWallPenaltyRanks, OneAndTwoRanksAgree)
+{
+  ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
+  const std::string data = scratch_dir("wall_ranks") + "/spheres.data";
+  {
+    auto builder = make_lammps(MPI_COMM_SELF);
+    commands(builder.get(), build_script);
+    if (world_rank() == 0) commands(builder.get(), "write_data " + data);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const std::string read =
+      "units si\natom_style sphere\natom_modify map array\nboundary f f f\nread_data " + data;
+  auto serial = make_lammps(MPI_COMM_SELF);
+  auto parallel = make_lammps(MPI_COMM_WORLD);
+  commands(serial.get(), read);
+  commands(parallel.get(), read);
+  const auto start = gather_atoms(parallel.get(), {"x"});
+  commands(serial.get(), run_script);
+  commands(parallel.get(), run_script);
+
+  const std::vector<std::string> fields = {"x", "y", "z", "vx", "vy", "vz"};
+  const auto one = gather_atoms(serial.get(), fields);
+  const auto two = gather_atoms(parallel.get(), fields);
+  ASSERT_EQ(one.size(), two.size());
+  ASSERT_GT(one.size(), 100u);
+  int crossed_middle = 0;
+  for (const auto &[id, values] : one) {
+    if ((start.at(id)[0] - 0.1) * (values[0] - 0.1) < 0) crossed_middle++;
+    for (size_t k = 0; k < values.size(); k++)
+      EXPECT_EQ(values[k], two.at(id)[k]) << "atom " << id << " " << fields[k];
+  }
+  std::printf("[ measured ] %d of %d atoms crossed between the ranks\n", crossed_middle,
+              static_cast<int>(one.size()));
+  EXPECT_GT(crossed_middle, 5) << "atoms must cross between the ranks' halves";
+
+  for (const char *id : {"w", "b"}) {
+    auto *fix1 = serial->modify->fix[serial->modify->find_fix(id)];
+    auto *fix2 = parallel->modify->fix[parallel->modify->find_fix(id)];
+    const double e1 = fix1->compute_scalar(), e2 = fix2->compute_scalar();
+    EXPECT_GT(e1, 0.0) << id;
+    EXPECT_NEAR(e2, e1, 1e-10 * e1) << id;    // summed over 6000 steps
+    double largest = 0.0;
+    for (int k = 0; k < fix1->size_vector - 1; k++)
+      largest = std::max(largest, std::fabs(fix1->compute_vector(k)));
+    EXPECT_GT(largest, 0.0) << id;
+    for (int k = 0; k < fix1->size_vector; k++)
+      EXPECT_NEAR(fix2->compute_vector(k), fix1->compute_vector(k), 1e-12 * largest)
+          << id << " element " << k;
+  }
+}
