@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 using namespace sdph_test;
 namespace wp = sdph::wall_penalty;
@@ -135,6 +136,27 @@ TEST(FixWallPenalty, DroppedSphereStopsAboveTheFloorWithoutGainingEnergy)
     const double weight = atom_mass(lmp.get()) * g;
     EXPECT_NEAR(fix_of(lmp.get(), "w")->compute_vector(2), -weight, 0.01 * weight);
     EXPECT_EQ(fix_of(lmp.get(), "w")->compute_vector(3), 0.0) << "atoms beyond the wall";
+  }
+}
+
+// Without gravity the normal penalty is the damper du = eps K(d) dd along the path, so a
+// particle entering the range 2h at speed v stops where eps int_d^2h K = v.  In 3-D with
+// d >= h: K = (4/h) (2 - d/h)^4 / 16, hence (2 - d/h)^5 = 20 v / eps.
+TEST(FixWallPenalty, ImpactStopsAtTheAnalyticStoppingDistance)
+{
+  for (const auto &[speed, eps] :
+       {std::pair{5.0, 100.0}, {5.0, 1000.0}, {2.0, 1000.0}, {0.5, 1000.0}, {5.0, 10000.0}}) {
+    auto lmp = make_lammps();
+    commands(lmp.get(),
+             sphere_scene(2 * h, "zlo 0.0 h 0.00855 eps " + num(eps)) + "velocity all set 0 0 " +
+                 num(-speed) + " units box\nrun 5000");
+    const double stop = 2.0 - std::pow(20.0 * speed / eps, 0.2);
+    const double reached = lmp->atom->x[0][2] / h;
+    EXPECT_NEAR(reached, stop, 1e-6) << "v = " << speed << ", eps = " << eps;
+    EXPECT_LT(std::fabs(lmp->atom->v[0][2]), 1e-6 * speed);
+    std::printf("[ measured ] 3-D impact v = %.1f m/s, eps = %.0f: stops at %.10f h, "
+                "analytic %.10f h\n",
+                speed, eps, reached, stop);
   }
 }
 
@@ -342,6 +364,32 @@ TEST(FixWallPenalty, MovingWallsPushParticlesAtTheirSpeed)
   commands(belt.get(), sphere_scene(0.009, "zlo 0.0 h 0.00855 vwall 0.2 0 0") + "run 20000");
   EXPECT_NEAR(belt->atom->v[0][0], speed, 1e-3 * speed);
   EXPECT_EQ(belt->atom->x[0][2], 0.009);
+}
+
+// A rotating drum (region cylinder with rotate) drags a particle at its rim along at the
+// rim's speed omega R (no-slip), holding it inside.
+TEST(FixWallPenalty, RotatingDrumDragsParticleAtRimSpeed)
+{
+  const double omega = 2.0, radius = 0.1;
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           "units si\natom_style sphere\natom_modify map array\nboundary f f f\n"
+           "region box block -0.2 0.2 -0.2 0.2 -0.1 0.1\ncreate_box 1 box\n"
+           "create_atoms 1 single 0.091 0 0 units box\n"
+           "set atom 1 diameter 0.0057 density 3060\n"
+           "variable theta equal 2.0*time\n"
+           "region drum cylinder z 0 0 0.1 -0.1 0.1 rotate v_theta 0 0 0 0 0 1\n"
+           "fix n all nve\nfix w all wall/penalty region drum h 0.00855\n"
+           "timestep 1e-5\nrun 20000");
+  const double *x = lmp->atom->x[0], *v = lmp->atom->v[0];
+  const double r = std::sqrt(x[0] * x[0] + x[1] * x[1]);
+  const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1]);
+  EXPECT_NEAR(speed, omega * radius, 0.02 * omega * radius);
+  EXPECT_LT(r, radius);
+  EXPECT_GT(r, radius - 2 * h);
+  EXPECT_GT(x[1], 0.0) << "it moves the drum's way (counter-clockwise)";
+  std::printf("[ measured ] drum: particle speed %.5f m/s (rim %.5f), gap to the rim %.3f h\n",
+              speed, omega * radius, (radius - r) / h);
 }
 
 // A bed of DEM spheres (gran/hooke, pair sdph/ktgf is not available yet) settles on the
