@@ -337,6 +337,52 @@ TEST(FixWallPenalty, RegionWallsActLikeFaceWalls)
   }
 }
 
+// 2-D: an inclined plane region (normal (1,1)/sqrt 2 in the xy plane) and a circle (a
+// z-cylinder) act on SDPH particles as the 2-D face wall does.
+TEST(FixWallPenalty, RegionWallsIn2DActLikeFaceWalls)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           "units si\ndimension 2\natom_style sdph\natom_modify map array\n"
+           "boundary f f p\nregion box block -1 1 -1 1 -0.5 0.5\ncreate_box 1 box\n"
+           "region slope plane 0 0 0 1 1 0\n"
+           "region pot cylinder z 0 0 0.5 EDGE EDGE\n");
+  const double d = 0.006, u = -0.8, w = 0.3;
+  const double s = d / std::sqrt(2.0);
+  // On the slope at (0.2, -0.2) + d n; inside the circle at (0, -0.5 + d).
+  commands(lmp.get(),
+           "create_atoms 1 single " + num(0.2 + s) + " " + num(-0.2 + s) +
+               " 0 units box\ncreate_atoms 1 single 0 " + num(-0.5 + d) +
+               " 0 units box\nset_sdph all mass 0.05468 rho 1683\n"
+               "group slope id 1\ngroup pot id 2\n"
+               // slope: normal u along (1,1)/sqrt2, tangential w along (1,-1)/sqrt2
+               "velocity slope set " +
+               num((u + w) / std::sqrt(2.0)) + " " + num((u - w) / std::sqrt(2.0)) +
+               " 0 units box\n"
+               // circle bottom: normal (0,1), tangential w along +x
+               "velocity pot set " +
+               num(w) + " " + num(u) +
+               " 0 units box\n"
+               "fix a slope wall/penalty region slope h 0.00855\n"
+               "fix b pot wall/penalty region pot h 0.00855\nrun 0");
+  wp::Parameters p;
+  p.h = h;
+  p.dimension = 2;
+  p.eps_tangential = p.eps;
+  const double vface[3] = {w, u, 0.0}, n[3] = {0.0, 1.0, 0.0};
+  double a[3];
+  wp::wall_acceleration(vface, n, d, lmp->update->dt, p, a);
+  const double fn = 0.05468 * a[1], ft = 0.05468 * a[0];
+  ASSERT_GT(fn, 0.0);
+  auto f = gather_atoms(lmp.get(), {"fx", "fy", "fz"});
+  EXPECT_NEAR((f[1][0] + f[1][1]) / std::sqrt(2.0), fn, 1e-9 * fn);
+  EXPECT_NEAR((f[1][0] - f[1][1]) / std::sqrt(2.0), ft, 1e-9 * std::fabs(ft));
+  EXPECT_NEAR(f[2][1], fn, 1e-9 * fn);
+  EXPECT_NEAR(f[2][0], ft, 1e-9 * std::fabs(ft));
+  EXPECT_EQ(f[1][2], 0.0);
+  EXPECT_EQ(f[2][2], 0.0);
+}
+
 // Moving walls: a piston (a moving plane region, or the zlo face with vwall) drives a
 // resting particle ahead of it at its own speed and never passes it.
 TEST(FixWallPenalty, MovingWallsPushParticlesAtTheirSpeed)
