@@ -149,7 +149,15 @@ TEST(FixWallPenalty, ImpactStopsAtTheAnalyticStoppingDistance)
     auto lmp = make_lammps();
     commands(lmp.get(),
              sphere_scene(2 * h, "zlo 0.0 h 0.00855 eps " + num(eps)) + "velocity all set 0 0 " +
-                 num(-speed) + " units box\nrun 5000");
+                 num(-speed) + " units box\nrun 0");
+    // The kinetic energy never grows (checked every 50 steps).
+    double previous = kinetic(lmp.get());
+    for (int chunk = 0; chunk < 100; chunk++) {
+      commands(lmp.get(), "run 50 pre no post no");
+      const double now = kinetic(lmp.get());
+      ASSERT_LE(now, previous) << "step " << 50 * (chunk + 1);
+      previous = now;
+    }
     const double stop = 2.0 - std::pow(20.0 * speed / eps, 0.2);
     const double reached = lmp->atom->x[0][2] / h;
     EXPECT_NEAR(reached, stop, 1e-6) << "v = " << speed << ", eps = " << eps;
