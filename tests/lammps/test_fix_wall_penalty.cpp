@@ -168,6 +168,44 @@ TEST(FixWallPenalty, ImpactStopsAtTheAnalyticStoppingDistance)
   }
 }
 
+// 2-D: the stopping distance d of a particle entering 2h at speed v solves
+// eps int_d^2h K(s) ds = v with the 2-D wall kernel (checked against boundary-point sums in
+// the unit tests); here it is found by bisection on a Simpson integral.
+TEST(FixWallPenalty, ImpactIn2DStopsAtTheIntegratedStoppingDistance)
+{
+  const double eps = 1000.0;
+  auto lost = [&](double d) {
+    const int n = 4000;
+    const double step = (2 * h - d) / n;
+    double sum = wp::wall_kernel(d, h, 2) + wp::wall_kernel(2 * h, h, 2);
+    for (int k = 1; k < n; k++) sum += (k % 2 ? 4.0 : 2.0) * wp::wall_kernel(d + k * step, h, 2);
+    return eps * sum * step / 3.0;
+  };
+  for (double speed : {0.5, 5.0}) {
+    double lo = 0.2 * h, hi = 2 * h;
+    for (int k = 0; k < 60; k++) {
+      const double mid = 0.5 * (lo + hi);
+      (lost(mid) > speed ? lo : hi) = mid;
+    }
+    auto lmp = make_lammps();
+    commands(lmp.get(),
+             "units si\ndimension 2\natom_style sdph\natom_modify map array\n"
+             "boundary p f p\nregion box block -0.05 0.05 0 0.1 -0.5 0.5\n"
+             "create_box 1 box\ncreate_atoms 1 single 0 " +
+                 num(2 * h) +
+                 " 0 units box\nset_sdph all mass 0.05468 rho 1683\n"
+                 "fix n all nve\ntimestep 1e-5\n"
+                 "fix w all wall/penalty ylo 0.0 h 0.00855\n"
+                 "velocity all set 0 " +
+                 num(-speed) + " 0 units box\nrun 5000");
+    const double reached = lmp->atom->x[0][1];
+    EXPECT_NEAR(reached / h, lo / h, 1e-5) << "v = " << speed;
+    std::printf("[ measured ] 2-D impact v = %.1f m/s, eps = 1000: stops at %.8f h, integral "
+                "%.8f h\n",
+                speed, reached / h, lo / h);
+  }
+}
+
 // The same in 2-D with an SDPH particle (per unit depth) and the wall at EDGE.
 TEST(FixWallPenalty, DroppedSDPHParticleIn2DStopsAboveTheFloor)
 {
@@ -518,11 +556,17 @@ TEST(FixWallPenalty, VirialIsForceTimesDistance)
                "fix_modify w virial yes\nvelocity all set 0.2 0 -0.4 units box\n"
                "compute p all pressure NULL virial\n"
                "variable pzz equal c_p[3]*vol\nvariable pxz equal c_p[5]*vol\n"
-               "thermo_style custom step v_pzz v_pxz\nrun 0");
+               "compute s all stress/atom NULL virial\n"
+               "compute ss all reduce sum c_s[3] c_s[5]\n"
+               "variable szz equal c_ss[1]\nvariable sxz equal c_ss[2]\n"
+               "thermo_style custom step v_pzz v_pxz v_szz v_sxz\nrun 0");
   const double fz = lmp->atom->f[0][2], fx = lmp->atom->f[0][0];
   ASSERT_GT(fz, 0.0);
   EXPECT_NEAR(lmp->input->variable->compute_equal("v_pzz"), fz * d, 1e-12 * fz * d);
   EXPECT_NEAR(lmp->input->variable->compute_equal("v_pxz"), fx * d, 1e-12 * std::fabs(fx * d));
+  // Per-atom stress (stress*volume, the negative of the virial).
+  EXPECT_NEAR(lmp->input->variable->compute_equal("v_szz"), -fz * d, 1e-12 * fz * d);
+  EXPECT_NEAR(lmp->input->variable->compute_equal("v_sxz"), -fx * d, 1e-12 * std::fabs(fx * d));
 }
 
 // Restart keeps the dissipated energy and the time origin of moving faces: a run split by
