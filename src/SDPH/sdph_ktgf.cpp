@@ -1,0 +1,181 @@
+#include "sdph_ktgf.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sdph {
+
+namespace {
+  constexpr double sqrt_pi = 1.7724538509055160273;
+}
+
+double radial_distribution(double alpha, double alpha_max, RadialDistribution model)
+{
+  if (model == RadialDistribution::CarnahanStarling) {
+    const double void_fraction = 1.0 - alpha;
+    return (1.0 - 0.5 * alpha) / (void_fraction * void_fraction * void_fraction);
+  }
+  return 1.0 / (1.0 - std::cbrt(alpha / alpha_max));
+}
+
+double radial_distribution_derivative(double alpha, double alpha_max, RadialDistribution model)
+{
+  if (model == RadialDistribution::CarnahanStarling) {
+    const double void_fraction = 1.0 - alpha;
+    const double v2 = void_fraction * void_fraction;
+    return (2.5 - alpha) / (v2 * v2);
+  }
+  // d/da [1 - (a/am)^(1/3)]^(-1) = g0^2 (1/3) (a/am)^(-2/3) / am
+  const double g0 = radial_distribution(alpha, alpha_max, model);
+  const double ratio = std::cbrt(alpha / alpha_max);
+  return g0 * g0 / (3.0 * alpha_max * ratio * ratio);
+}
+
+double kinetic_pressure(double alpha, double rho_s, double e, double g0, double theta)
+{
+  return alpha * rho_s * theta + 2.0 * rho_s * (1.0 + e) * alpha * alpha * g0 * theta;
+}
+
+double kinetic_pressure_derivative(double alpha, double rho_s, double e, double g0, double dg0,
+                                   double theta)
+{
+  return rho_s * theta * (1.0 + 2.0 * (1.0 + e) * (2.0 * alpha * g0 + alpha * alpha * dg0));
+}
+
+double collisional_viscosity(double alpha, double rho_s, double d, double g0, double e,
+                             double theta)
+{
+  return 0.8 * alpha * rho_s * d * g0 * (1.0 + e) * std::sqrt(theta / M_PI);
+}
+
+double kinetic_viscosity(double alpha, double rho_s, double d, double g0, double e, double theta)
+{
+  const double bracket = 1.0 + 0.8 * g0 * alpha * (1.0 + e);
+  return 10.0 * rho_s * d * std::sqrt(M_PI * theta) / (96.0 * alpha * (1.0 + e) * g0) * bracket *
+      bracket;
+}
+
+double bulk_viscosity(double alpha, double rho_s, double d, double g0, double e, double theta)
+{
+  return 4.0 / 3.0 * alpha * rho_s * d * g0 * (1.0 + e) * std::sqrt(theta / M_PI);
+}
+
+double granular_conductivity(double alpha, double rho_s, double d, double g0, double e,
+                             double theta)
+{
+  const double bracket = 1.0 + 1.2 * alpha * g0 * (1.0 + e);
+  return 150.0 * rho_s * d * std::sqrt(M_PI * theta) / (384.0 * (1.0 + e) * g0) * bracket *
+      bracket +
+      2.0 * rho_s * alpha * alpha * d * (1.0 + e) * g0 * std::sqrt(theta / M_PI);
+}
+
+double collisional_dissipation(double alpha, double rho_s, double d, double g0, double e,
+                               double theta)
+{
+  return 12.0 * (1.0 - e * e) * g0 / (d * sqrt_pi) * rho_s * alpha * alpha * theta *
+      std::sqrt(theta);
+}
+
+double drag_fluctuation_exchange(double beta_gs, double theta)
+{
+  return -3.0 * beta_gs * theta;
+}
+
+double packing_pressure(double alpha, double alpha_max, const PackingLaw &law)
+{
+  if (alpha <= law.alpha_min) return 0.0;
+  const double alpha_cap = alpha_max - law.gap;
+  const double a = std::min(alpha, alpha_cap);
+  const double p = law.coefficient * std::pow(a - law.alpha_min, law.exponent_n) /
+      std::pow(alpha_max - a, law.exponent_p);
+  if (alpha <= alpha_cap) return p;
+  return p + packing_pressure_derivative(alpha_cap, alpha_max, law) * (alpha - alpha_cap);
+}
+
+double packing_pressure_derivative(double alpha, double alpha_max, const PackingLaw &law)
+{
+  if (alpha <= law.alpha_min) return 0.0;
+  const double a = std::min(alpha, alpha_max - law.gap);
+  const double p = law.coefficient * std::pow(a - law.alpha_min, law.exponent_n) /
+      std::pow(alpha_max - a, law.exponent_p);
+  return p * (law.exponent_n / (a - law.alpha_min) + law.exponent_p / (alpha_max - a));
+}
+
+double deviatoric_second_invariant(const double D[3][3])
+{
+  const double a = D[0][0] - D[1][1], b = D[1][1] - D[2][2], c = D[2][2] - D[0][0];
+  return (a * a + b * b + c * c) / 6.0 + D[0][1] * D[0][1] + D[1][2] * D[1][2] + D[2][0] * D[2][0];
+}
+
+double schaeffer_viscosity(double p_fr, double friction_angle, double i2d, double mu_max)
+{
+  if (p_fr <= 0.0) return 0.0;
+  const double numerator = p_fr * std::sin(friction_angle);
+  // mu = numerator / (2 sqrt(I2D)) >= mu_max  <=>  numerator^2 >= 4 mu_max^2 I2D
+  if (numerator * numerator >= 4.0 * mu_max * mu_max * i2d) return mu_max;
+  return numerator / (2.0 * std::sqrt(i2d));
+}
+
+SolidsState evaluate_solids_state(const SolidsMaterial &material, const ClosureSettings &settings,
+                                  double rho, double theta, double d)
+{
+  SolidsState s;
+  const double rho_s = material.rho_s, e = material.restitution;
+  const double alpha_max = material.alpha_max;
+  theta = std::max(theta, 0.0);
+  s.alpha = rho / rho_s;
+
+  // g0 and its slope at alpha clipped into [alpha_floor, alpha_cap]: finite at the packing
+  // limit (PHYSICS.md: cap g0 as alpha -> alpha_max) and in empty regions.
+  const double alpha_cap = alpha_max - settings.packing_law.gap;
+  const double alpha_g0 = std::clamp(s.alpha, settings.alpha_floor, alpha_cap);
+  s.g0 = radial_distribution(alpha_g0, alpha_max, settings.g0_model);
+  const double dg0 = (s.alpha > settings.alpha_floor && s.alpha < alpha_cap)
+      ? radial_distribution_derivative(alpha_g0, alpha_max, settings.g0_model)
+      : 0.0;
+
+  double dp_dalpha = 0.0;
+  if (settings.kinetic_pressure) {
+    s.kinetic_pressure = kinetic_pressure(s.alpha, rho_s, e, s.g0, theta);
+    dp_dalpha += kinetic_pressure_derivative(s.alpha, rho_s, e, s.g0, dg0, theta);
+  }
+  if (settings.packing) {
+    s.packing_pressure = packing_pressure(s.alpha, alpha_max, settings.packing_law);
+    dp_dalpha += packing_pressure_derivative(s.alpha, alpha_max, settings.packing_law);
+  }
+  s.pressure = s.kinetic_pressure + s.packing_pressure;
+  s.sound_speed2 = dp_dalpha / rho_s;    // d p / d rho = (d p / d alpha) / rho_s
+
+  if (settings.viscosity && theta > 0.0) {
+    const double alpha_guarded = std::max(s.alpha, settings.alpha_floor);
+    s.shear_viscosity = collisional_viscosity(s.alpha, rho_s, d, s.g0, e, theta) +
+        kinetic_viscosity(alpha_guarded, rho_s, d, s.g0, e, theta);
+    s.bulk_viscosity = bulk_viscosity(s.alpha, rho_s, d, s.g0, e, theta);
+  }
+  if (settings.conduction && theta > 0.0)
+    s.conductivity = granular_conductivity(s.alpha, rho_s, d, s.g0, e, theta);
+  if (settings.dissipation && theta > 0.0)
+    s.dissipation = collisional_dissipation(s.alpha, rho_s, d, s.g0, e, theta);
+  return s;
+}
+
+double haff_cooling_time(double alpha, double d, double g0, double e, double theta0)
+{
+  return d * sqrt_pi / (4.0 * (1.0 - e * e) * g0 * alpha * std::sqrt(theta0));
+}
+
+double sound_speed_time_step(double h, double c, double speed, double cfl)
+{
+  const double signal = c + speed;
+  if (signal <= 0.0) return std::numeric_limits<double>::infinity();
+  return cfl * h / signal;
+}
+
+double diffusion_time_step(double h, double diffusivity, double coefficient)
+{
+  if (diffusivity <= 0.0) return std::numeric_limits<double>::infinity();
+  return coefficient * h * h / diffusivity;
+}
+
+}    // namespace sdph

@@ -1,0 +1,53 @@
+// Cubic B-spline kernel: hand values, unit integral, derivative, compact support.
+#include "sdph_kernel.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sdph;
+
+TEST(Kernel, HandValues)
+{
+  const double h = 8.55e-3;
+  const double norm2 = 10.0 / (7.0 * M_PI * h * h), norm3 = 1.0 / (M_PI * h * h * h);
+  EXPECT_DOUBLE_EQ(cubic_spline(0.0, h, 2), norm2);
+  EXPECT_DOUBLE_EQ(cubic_spline(0.0, h, 3), norm3);
+  EXPECT_DOUBLE_EQ(cubic_spline(h, h, 2), 0.25 * norm2);    // both branches
+  EXPECT_DOUBLE_EQ(cubic_spline(0.5 * h, h, 3), norm3 * (1 - 0.375 + 0.09375));
+  EXPECT_DOUBLE_EQ(cubic_spline(1.5 * h, h, 2), norm2 * 0.25 * 0.125);
+  EXPECT_EQ(cubic_spline(2.0 * h, h, 2), 0.0);
+  EXPECT_EQ(cubic_spline(3.0 * h, h, 3), 0.0);
+  EXPECT_DOUBLE_EQ(cubic_spline_derivative(h, h, 2), -0.75 * norm2 / h);
+  EXPECT_EQ(cubic_spline_derivative(0.0, h, 3), 0.0);
+  EXPECT_EQ(cubic_spline_derivative(2.0 * h, h, 3), 0.0);
+}
+
+// The kernel integrates to one over the plane (2-D) and over space (3-D).
+TEST(Kernel, UnitIntegral)
+{
+  const double h = 0.7;
+  const int n = 20000;
+  const double dr = 2.0 * h / n;
+  double plane = 0.0, space = 0.0;
+  for (int k = 0; k < n; k++) {
+    const double r = (k + 0.5) * dr;
+    plane += 2.0 * M_PI * r * cubic_spline(r, h, 2) * dr;
+    space += 4.0 * M_PI * r * r * cubic_spline(r, h, 3) * dr;
+  }
+  EXPECT_NEAR(plane, 1.0, 1e-7);
+  EXPECT_NEAR(space, 1.0, 1e-7);
+}
+
+TEST(Kernel, DerivativeMatchesFiniteDifference)
+{
+  const double h = 1.3, eps = 1e-6;
+  for (int dim : {2, 3})
+    for (double q : {0.1, 0.5, 0.99, 1.01, 1.5, 1.9}) {
+      const double r = q * h;
+      const double fd =
+          (cubic_spline(r + eps, h, dim) - cubic_spline(r - eps, h, dim)) / (2.0 * eps);
+      EXPECT_NEAR(cubic_spline_derivative(r, h, dim), fd, 1e-7) << "dim " << dim << " q " << q;
+      EXPECT_LT(cubic_spline_derivative(r, h, dim), 0.0);
+    }
+}

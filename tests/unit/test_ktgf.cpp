@@ -1,0 +1,158 @@
+// KTGF closures (PHYSICS.md section 3) against values computed by hand (an independent
+// evaluation of the printed formulas for alpha = 0.4, alpha_max = 0.63, rho_s = 3060,
+// e = 0.9, d = 285 um, Theta = 0.01: the paper's case-A grains).
+#include "sdph_ktgf.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sdph;
+
+namespace {
+const double a = 0.4, am = 0.63, rs = 3060.0, e = 0.9, d = 285e-6, th = 0.01;
+const double g0 = 7.116829521015729;    // [1 - (0.4/0.63)^(1/3)]^-1
+constexpr double rel = 1e-12;
+}    // namespace
+
+TEST(KTGF, RadialDistributionHandValues)
+{
+  EXPECT_NEAR(radial_distribution(a, am, RadialDistribution::Lun), g0, rel * g0);
+  EXPECT_NEAR(radial_distribution(a, am, RadialDistribution::CarnahanStarling), 3.7037037037037046,
+              rel * 4);
+  EXPECT_DOUBLE_EQ(radial_distribution(0.0, am, RadialDistribution::Lun), 1.0);
+  EXPECT_DOUBLE_EQ(radial_distribution(0.0, am, RadialDistribution::CarnahanStarling), 1.0);
+  // the paper's form (s + d)/s with s/d = (alpha_max/alpha)^(1/3) - 1 is the same function
+  const double s_over_d = std::cbrt(am / a) - 1.0;
+  EXPECT_NEAR(radial_distribution(a, am, RadialDistribution::Lun), (s_over_d + 1.0) / s_over_d,
+              1e-12);
+}
+
+TEST(KTGF, RadialDistributionDerivatives)
+{
+  for (auto model : {RadialDistribution::Lun, RadialDistribution::CarnahanStarling})
+    for (double alpha : {0.05, 0.3, 0.55, 0.6}) {
+      const double eps = 1e-7;
+      const double fd = (radial_distribution(alpha + eps, am, model) -
+                         radial_distribution(alpha - eps, am, model)) /
+          (2 * eps);
+      EXPECT_NEAR(radial_distribution_derivative(alpha, am, model), fd, 1e-6 * std::fabs(fd));
+    }
+}
+
+TEST(KTGF, ClosureHandValues)
+{
+  EXPECT_NEAR(kinetic_pressure(a, rs, e, g0, th), 144.64718987259346, rel * 145);
+  EXPECT_NEAR(collisional_viscosity(a, rs, d, g0, e, th), 0.2129028583418995, rel);
+  EXPECT_NEAR(kinetic_viscosity(a, rs, d, g0, e, th), 0.08447739300607034, rel);
+  EXPECT_NEAR(bulk_viscosity(a, rs, d, g0, e, th), 0.3548380972364991, rel);
+  EXPECT_NEAR(granular_conductivity(a, rs, d, g0, e, th), 0.4634493565955605, rel);
+  EXPECT_NEAR(collisional_dissipation(a, rs, d, g0, e, th), 15726.896276409934, rel * 15727);
+  EXPECT_DOUBLE_EQ(drag_fluctuation_exchange(2.0e4, th), -600.0);
+  // elastic grains do not dissipate
+  EXPECT_EQ(collisional_dissipation(a, rs, d, g0, 1.0, th), 0.0);
+}
+
+TEST(KTGF, KineticPressureDerivativeMatchesFiniteDifference)
+{
+  const double eps = 1e-7;
+  auto p = [](double alpha) {
+    return kinetic_pressure(alpha, rs, e, radial_distribution(alpha, am, RadialDistribution::Lun),
+                            th);
+  };
+  const double dg0 = radial_distribution_derivative(a, am, RadialDistribution::Lun);
+  const double fd = (p(a + eps) - p(a - eps)) / (2 * eps);
+  EXPECT_NEAR(kinetic_pressure_derivative(a, rs, e, g0, dg0, th), fd, 1e-6 * fd);
+}
+
+TEST(KTGF, PackingPressureJohnsonJackson)
+{
+  PackingLaw law;    // Fr 0.05, n 2, p 5, alpha_min 0.5, gap 0.02
+  EXPECT_EQ(packing_pressure(0.45, am, law), 0.0);
+  EXPECT_EQ(packing_pressure(0.5, am, law), 0.0);
+  EXPECT_NEAR(packing_pressure(0.55, am, law), 38.14697265625016, 1e-10);
+  EXPECT_NEAR(packing_pressure(0.59, am, law), 3955.07812499998, 1e-8);
+  // derivative
+  for (double alpha : {0.52, 0.58, 0.6}) {
+    const double eps = 1e-8;
+    const double fd =
+        (packing_pressure(alpha + eps, am, law) - packing_pressure(alpha - eps, am, law)) /
+        (2 * eps);
+    EXPECT_NEAR(packing_pressure_derivative(alpha, am, law), fd, 1e-5 * fd);
+  }
+  // beyond alpha_cap = 0.61 the law continues along its tangent: finite at alpha_max
+  const double p_cap = packing_pressure(0.61, am, law);
+  const double slope = packing_pressure_derivative(0.61, am, law);
+  EXPECT_NEAR(packing_pressure(0.63, am, law), p_cap + 0.02 * slope, 1e-9 * p_cap);
+  EXPECT_TRUE(std::isfinite(packing_pressure(0.7, am, law)));
+  EXPECT_DOUBLE_EQ(packing_pressure_derivative(0.65, am, law), slope);
+}
+
+TEST(KTGF, SchaefferFrictionalViscosity)
+{
+  // simple shear dvx/dy = 2: D_xy = D_yx = 1, I_2D = 1
+  const double D[3][3] = {{0, 1, 0}, {1, 0, 0}, {0, 0, 0}};
+  EXPECT_DOUBLE_EQ(deviatoric_second_invariant(D), 1.0);
+  // uniaxial D_xx = 3: I_2D = (9 + 0 + 9)/6 = 3
+  const double U[3][3] = {{3, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  EXPECT_DOUBLE_EQ(deviatoric_second_invariant(U), 3.0);
+  const double phi = 30.0 * M_PI / 180.0;
+  EXPECT_NEAR(schaeffer_viscosity(100.0, phi, 1.0, 1e3), 100.0 * 0.5 / 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(schaeffer_viscosity(100.0, phi, 1e-12, 1e3), 1e3);    // capped
+  EXPECT_DOUBLE_EQ(schaeffer_viscosity(100.0, phi, 0.0, 1e3), 1e3);      // at rest
+  EXPECT_EQ(schaeffer_viscosity(0.0, phi, 1.0, 1e3), 0.0);
+}
+
+TEST(KTGF, EvaluateSolidsStateCombinesTheClosures)
+{
+  SolidsMaterial m;
+  m.rho_s = rs;
+  m.restitution = e;
+  m.alpha_max = am;
+  ClosureSettings s;
+  const SolidsState state = evaluate_solids_state(m, s, a * rs, th, d);
+  EXPECT_NEAR(state.alpha, a, 1e-15);
+  EXPECT_NEAR(state.g0, g0, rel * g0);
+  EXPECT_NEAR(state.pressure, 144.64718987259346, rel * 145);    // below alpha_min: no packing
+  EXPECT_NEAR(state.shear_viscosity, 0.2129028583418995 + 0.08447739300607034, rel);
+  EXPECT_NEAR(state.bulk_viscosity, 0.3548380972364991, rel);
+  EXPECT_NEAR(state.conductivity, 0.4634493565955605, rel);
+  EXPECT_NEAR(state.dissipation, 15726.896276409934, rel * 15727);
+  // c^2 = dp/drho by finite difference in rho
+  const double eps = 1e-4;
+  const double fd = (evaluate_solids_state(m, s, a * rs + eps, th, d).pressure -
+                     evaluate_solids_state(m, s, a * rs - eps, th, d).pressure) /
+      (2 * eps);
+  EXPECT_NEAR(state.sound_speed2, fd, 1e-6 * fd);
+
+  // switching terms off
+  s.kinetic_pressure = s.viscosity = s.conduction = s.dissipation = false;
+  const SolidsState off = evaluate_solids_state(m, s, a * rs, th, d);
+  EXPECT_EQ(off.pressure, 0.0);
+  EXPECT_EQ(off.shear_viscosity, 0.0);
+  EXPECT_EQ(off.conductivity, 0.0);
+  EXPECT_EQ(off.dissipation, 0.0);
+
+  // packed particle at rest: packing pressure only; over-packed stays finite
+  s = ClosureSettings();
+  const SolidsState packed = evaluate_solids_state(m, s, 0.59 * rs, 0.0, d);
+  EXPECT_NEAR(packed.pressure, 3955.07812499998, 1e-8);
+  EXPECT_EQ(packed.dissipation, 0.0);
+  const SolidsState over = evaluate_solids_state(m, s, 0.64 * rs, 1e-3, d);
+  EXPECT_TRUE(std::isfinite(over.pressure) && std::isfinite(over.g0) && over.g0 > 0);
+  // negative theta is read as zero
+  EXPECT_EQ(evaluate_solids_state(m, s, a * rs, -1.0, d).pressure, 0.0);
+}
+
+TEST(KTGF, HaffTimeAndTimeSteps)
+{
+  // tau = d sqrt(pi) / (4 (1-e^2) g0 alpha sqrt(Theta0))
+  EXPECT_NEAR(haff_cooling_time(a, d, g0, e, th),
+              285e-6 * 1.7724538509055160273 / (4 * 0.19 * g0 * 0.4 * 0.1), 1e-15);
+  // consistency with the dissipation: dTheta/dt(0) = -(2/3) gamma/(alpha rho_s) = -2 Theta0/tau
+  const double rate = -2.0 / 3.0 * collisional_dissipation(a, rs, d, g0, e, th) / (a * rs);
+  EXPECT_NEAR(rate, -2.0 * th / haff_cooling_time(a, d, g0, e, th), 1e-10);
+  EXPECT_DOUBLE_EQ(sound_speed_time_step(0.01, 19.0, 1.0, 0.25), 0.25 * 0.01 / 20.0);
+  EXPECT_TRUE(std::isinf(sound_speed_time_step(0.01, 0.0, 0.0, 0.25)));
+  EXPECT_DOUBLE_EQ(diffusion_time_step(0.01, 2.0, 0.125), 0.125 * 1e-4 / 2.0);
+}
