@@ -34,4 +34,16 @@ double cubic_spline_derivative(double r, double h, int dimension)
   return 0.0;
 }
 
+double cubic_spline_gradient_factor(double r, double h, int dimension)
+{
+  const double q = r / h;
+  const double norm = cubic_spline_norm(h, dimension) / (h * h);
+  if (q < 1.0) return norm * (-3.0 + 2.25 * q);
+  if (q < 2.0) {
+    const double s = 2.0 - q;
+    return -norm * 0.75 * s * s / q;
+  }
+  return 0.0;
+}
+
 }    // namespace sdph

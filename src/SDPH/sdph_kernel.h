@@ -15,4 +15,7 @@ double cubic_spline(double r, double h, int dimension);
 // dW/dr (<= 0).  The kernel gradient is grad_i W_ij = (x_i - x_j) / r * dW/dr.
 double cubic_spline_derivative(double r, double h, int dimension);
 
+// (1/r) dW/dr, finite at r = 0 (coincident particles): grad_i W_ij = (x_i - x_j) * this.
+double cubic_spline_gradient_factor(double r, double h, int dimension);
+
 }    // namespace sdph

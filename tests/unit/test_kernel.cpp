@@ -51,3 +51,16 @@ TEST(Kernel, DerivativeMatchesFiniteDifference)
       EXPECT_LT(cubic_spline_derivative(r, h, dim), 0.0);
     }
 }
+
+TEST(Kernel, GradientFactorIsDerivativeOverDistance)
+{
+  const double h = 0.9;
+  for (int dim : {2, 3}) {
+    for (double q : {0.2, 0.8, 1.2, 1.7})
+      EXPECT_NEAR(cubic_spline_gradient_factor(q * h, h, dim),
+                  cubic_spline_derivative(q * h, h, dim) / (q * h), 1e-12);
+    EXPECT_DOUBLE_EQ(cubic_spline_gradient_factor(0.0, h, dim),
+                     -3.0 * cubic_spline_norm(h, dim) / (h * h));
+    EXPECT_EQ(cubic_spline_gradient_factor(2.0 * h, h, dim), 0.0);
+  }
+}

@@ -1,0 +1,240 @@
+/* ----------------------------------------------------------------------
+   SDPH package for LAMMPS: fix sdph (PHYSICS.md section 2, DESIGN.md "one time step").
+
+   Velocity Verlet as fix sph does for the SPH package: a half kick of v and a half
+   step of the rates (rho, theta, temp) with the rates of the last force computation,
+   a full drift of x, the force computation (pair sdph/ktgf, fixes), then the second
+   half kick and half step with the new rates.  vest = v + dt f/m is the velocity
+   extrapolated to the end of the step, which the pair style uses for its
+   velocity-dependent terms.  Theta is floored after every half step; the number of
+   floor hits is the fix's output.
+------------------------------------------------------------------------- */
+
+#include "fix_sdph.h"
+
+#include "atom.h"
+#include "atom_vec_sdph.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "pair.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+/* ---------------------------------------------------------------------- */
+
+FixSDPH::FixSDPH(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), dtv(0.0), dtf(0.0), dth(0.0), theta_floor(0.0), move(true), floor_hits(0),
+    floor_hits_step(0), restart_hits(0)
+{
+  if (!dynamic_cast<AtomVecSDPH *>(atom->avec))
+    error->all(FLERR, "fix sdph requires atom_style sdph");
+
+  int iarg = 3;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "theta/floor") == 0) {
+      if (iarg + 1 >= narg) error->all(FLERR, "fix sdph: keyword theta/floor needs a value");
+      theta_floor = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(theta_floor >= 0.0)) error->all(FLERR, "fix sdph: theta/floor must be >= 0");
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "move") == 0) {
+      if (iarg + 1 >= narg) error->all(FLERR, "fix sdph: keyword move needs yes or no");
+      if (strcmp(arg[iarg + 1], "yes") == 0)
+        move = true;
+      else if (strcmp(arg[iarg + 1], "no") == 0)
+        move = false;
+      else
+        error->all(FLERR, "fix sdph: move must be yes or no, not {}", arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "fix sdph: unknown keyword {}", arg[iarg]);
+    }
+  }
+
+  time_integrate = 1;
+  restart_global = 1;
+  scalar_flag = 1;
+  extscalar = 0;
+  vector_flag = 1;
+  size_vector = 3;
+  extvector = 0;
+  global_freq = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixSDPH::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | PRE_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPH::init()
+{
+  reset_dt();
+}
+
+void FixSDPH::reset_dt()
+{
+  dtv = update->dt;
+  dtf = 0.5 * update->dt * force->ftm2v;
+  dth = 0.5 * update->dt;
+}
+
+/* ----------------------------------------------------------------------
+   before the first force computation of a run the extrapolated velocity is v
+------------------------------------------------------------------------- */
+
+void FixSDPH::setup_pre_force(int)
+{
+  double **v = atom->v, **vest = atom->vest;
+  const int *mask = atom->mask;
+  const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit)
+      for (int k = 0; k < 3; k++) vest[i][k] = v[i][k];
+}
+
+/* ----------------------------------------------------------------------
+   half step of rho, theta, temp with the current rates; floor theta
+------------------------------------------------------------------------- */
+
+void FixSDPH::advance_rates(bool initial)
+{
+  auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+  double *rho = atom->rho, *drho = atom->drho;
+  double *theta = avec->theta, *dtheta = avec->dtheta;
+  double *temp = avec->temp, *dtemp = avec->dtemp;
+  const int *mask = atom->mask;
+  const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
+  if (initial) floor_hits_step = 0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    rho[i] += dth * drho[i];
+    theta[i] += dth * dtheta[i];
+    temp[i] += dth * dtemp[i];
+    if (theta[i] < theta_floor) {
+      theta[i] = theta_floor;
+      floor_hits_step++;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPH::initial_integrate(int)
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f, **vest = atom->vest;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
+
+  advance_rates(true);
+  // fixed particles (move no: dynamic boundary particles) keep x and v; their vest is v
+  for (int i = 0; i < nlocal; i++) {
+    if (!move && (mask[i] & groupbit))
+      for (int k = 0; k < 3; k++) vest[i][k] = v[i][k];
+    if (!move) continue;
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; k++) {
+      vest[i][k] = v[i][k] + 2.0 * dtfm * f[i][k];
+      v[i][k] += dtfm * f[i][k];
+      x[i][k] += dtv * v[i][k];
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPH::final_integrate()
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const double *rmass = atom->rmass, *rho = atom->rho;
+  auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+  const double *theta = avec->theta, *temp = avec->temp;
+  const int *mask = atom->mask;
+  const tagint *tag = atom->tag;
+  const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
+
+  for (int i = 0; i < nlocal && move; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double dtfm = dtf / rmass[i];
+    for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
+  }
+  advance_rates(false);
+  floor_hits += floor_hits_step;
+
+  // a run that produced non-finite values stops here, naming the atom and the field
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const char *bad = nullptr;
+    if (!std::isfinite(x[i][0] + x[i][1] + x[i][2]))
+      bad = "position";
+    else if (!std::isfinite(v[i][0] + v[i][1] + v[i][2]))
+      bad = "velocity";
+    else if (!(std::isfinite(rho[i]) && rho[i] > 0.0))
+      bad = "rho (non-finite or <= 0)";
+    else if (!std::isfinite(theta[i]))
+      bad = "theta";
+    else if (!std::isfinite(temp[i]))
+      bad = "temp";
+    if (bad)
+      error->one(FLERR, "fix sdph: {} of atom {} is not finite on step {}", bad, tag[i],
+                 update->ntimestep);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   number of theta floor hits since the fix was defined, all ranks
+------------------------------------------------------------------------- */
+
+double FixSDPH::compute_scalar()
+{
+  return compute_vector(0);
+}
+
+/* ----------------------------------------------------------------------
+   1: theta floor hits since the fix was defined; 2: in the last step;
+   3: time-step limit of pair sdph/ktgf (0 if the pair is another style)
+------------------------------------------------------------------------- */
+
+double FixSDPH::compute_vector(int n)
+{
+  if (n == 2) {
+    int dim = 0;
+    auto *limit = force->pair ? static_cast<double *>(force->pair->extract("dt_limit", dim))
+                              : nullptr;
+    return (limit && dim == 0 && force->pair_match("sdph/ktgf", 1)) ? *limit : 0.0;
+  }
+  bigint local = (n == 0) ? floor_hits : floor_hits_step, total = 0;
+  MPI_Allreduce(&local, &total, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (n == 0) total += restart_hits;
+  return static_cast<double>(total);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixSDPH::write_restart(FILE *fp)
+{
+  const double total = compute_vector(0);
+  if (comm->me == 0) {
+    const int size = sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&total, sizeof(double), 1, fp);
+  }
+}
+
+void FixSDPH::restart(char *buf)
+{
+  double total = 0.0;
+  memcpy(&total, buf, sizeof(double));
+  restart_hits = static_cast<bigint>(total);
+  floor_hits = 0;
+}

@@ -1,0 +1,47 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SDPH package for LAMMPS: fix sdph, velocity-Verlet (leap-frog) integration
+   of x, v, rho, theta, temp of atom_style sdph (doc/fix_sdph.rst).
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(sdph,FixSDPH);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_SDPH_H
+#define LMP_FIX_SDPH_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixSDPH : public Fix {
+ public:
+  FixSDPH(class LAMMPS *, int, char **);
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void reset_dt() override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+
+ private:
+  double dtv, dtf, dth;
+  double theta_floor;
+  bool move;                 // false: integrate rho, theta, temp only (fixed boundary particles)
+  bigint floor_hits;         // this rank, since the fix was defined (or restarted)
+  bigint floor_hits_step;    // this rank, in the last step
+  bigint restart_hits;       // total from a restart file (counted once, on rank 0)
+
+  void advance_rates(bool initial);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

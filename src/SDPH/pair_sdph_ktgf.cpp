@@ -1,0 +1,872 @@
+/* ----------------------------------------------------------------------
+   SDPH package for LAMMPS: pair_style sdph/ktgf (PHYSICS.md sections 2-3).
+
+   One force computation is three passes over the half neighbour list:
+   1. velocity gradient (grad v)_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij,
+      summed back from ghosts (newton_pair on);
+   2. per particle: KTGF closures, stress sigma_i = -p_s I + tau_s, sound speed,
+      conductivities, collisional dissipation; forward comm to the ghosts;
+   3. pair forces, continuity, stress work, conduction of Theta and of heat.
+------------------------------------------------------------------------- */
+
+#include "pair_sdph_ktgf.h"
+
+#include "atom.h"
+#include "atom_vec_sdph.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "potential_file_reader.h"
+#include "sdph_kernel.h"
+#include "tokenizer.h"
+#include "update.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+constexpr double infinity = std::numeric_limits<double>::infinity();
+constexpr int stress_comm_size = 10;    // sigma (6), c, k_Theta, k_heat, p_fr
+
+enum { XX, YY, ZZ, XY, XZ, YZ };
+
+bool yes_no(const char *value, const char *keyword, LAMMPS *lmp)
+{
+  const std::string v = value;
+  if (v == "yes") return true;
+  if (v == "no") return false;
+  lmp->error->all(FLERR, "pair_style sdph/ktgf: {} must be yes or no, not {}", keyword, v);
+  return false;
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairSDPHKTGF::PairSDPHKTGF(LAMMPS *lmp) :
+    Pair(lmp), h(0.0), av_alpha(0.1), av_beta(0.2), cfl(0.25), diffusion_number(0.125),
+    production(true), heat(true), dt_check(DtCheck::WARN), rho_s(nullptr), restitution(nullptr),
+    friction_angle(nullptr), alpha_max(nullptr), c_s(nullptr), kappa_s(nullptr), nmax(0),
+    gradv(nullptr), stress(nullptr), sound_speed(nullptr), theta_conductivity(nullptr),
+    heat_conductivity(nullptr), pressure(nullptr), packing_pressure(nullptr),
+    comm_stage(CommStage::GRADIENT), dt_limit(infinity), dt_sound(infinity), dt_diffusion(infinity),
+    max_sound_speed(0.0), dt_reported(false), dt_warned(false)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  comm_forward = stress_comm_size;
+  comm_reverse = 9;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairSDPHKTGF::~PairSDPHKTGF()
+{
+  memory->destroy(gradv);
+  memory->destroy(stress);
+  memory->destroy(sound_speed);
+  memory->destroy(theta_conductivity);
+  memory->destroy(heat_conductivity);
+  memory->destroy(pressure);
+  memory->destroy(packing_pressure);
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+    memory->destroy(rho_s);
+    memory->destroy(restitution);
+    memory->destroy(friction_angle);
+    memory->destroy(alpha_max);
+    memory->destroy(c_s);
+    memory->destroy(kappa_s);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPHKTGF::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  for (int i = 0; i <= n; i++)
+    for (int j = 0; j <= n; j++) setflag[i][j] = 0;
+  for (double **field : {&rho_s, &restitution, &friction_angle, &alpha_max, &c_s, &kappa_s}) {
+    memory->create(*field, n + 1, "pair:material");
+    for (int i = 0; i <= n; i++) (*field)[i] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_style sdph/ktgf h keyword value ...
+------------------------------------------------------------------------- */
+
+void PairSDPHKTGF::settings(int narg, char **arg)
+{
+  if (narg < 1) error->all(FLERR, "Illegal pair_style sdph/ktgf command: expected h");
+  h = utils::numeric(FLERR, arg[0], false, lmp);
+  if (!(h > 0.0)) error->all(FLERR, "pair_style sdph/ktgf: h must be > 0");
+
+  closures = sdph::ClosureSettings();
+  av_alpha = 0.1;
+  av_beta = 0.2;
+  cfl = 0.25;
+  production = heat = true;
+  dt_check = DtCheck::WARN;
+
+  auto need = [&](int iarg, int count, const char *keyword) {
+    if (iarg + count >= narg)
+      error->all(FLERR, "pair_style sdph/ktgf: keyword {} needs {} value(s)", keyword, count);
+  };
+  auto number = [&](const char *value) {
+    return utils::numeric(FLERR, value, false, lmp);
+  };
+
+  int iarg = 1;
+  while (iarg < narg) {
+    const std::string keyword = arg[iarg];
+    if (keyword == "alpha" || keyword == "beta") {
+      need(iarg, 1, arg[iarg]);
+      const double value = number(arg[iarg + 1]);
+      if (value < 0.0) error->all(FLERR, "pair_style sdph/ktgf: {} must be >= 0", keyword);
+      (keyword == "alpha" ? av_alpha : av_beta) = value;
+      iarg += 2;
+    } else if (keyword == "g0") {
+      need(iarg, 1, arg[iarg]);
+      const std::string model = arg[iarg + 1];
+      if (model == "lun" || model == "sinclair-jackson")
+        closures.g0_model = sdph::RadialDistribution::Lun;
+      else if (model == "carnahan-starling" || model == "cs")
+        closures.g0_model = sdph::RadialDistribution::CarnahanStarling;
+      else
+        error->all(FLERR, "pair_style sdph/ktgf: g0 must be lun or carnahan-starling, not {}",
+                   model);
+      iarg += 2;
+    } else if (keyword == "packing") {
+      need(iarg, 1, arg[iarg]);
+      if (strcmp(arg[iarg + 1], "no") == 0) {
+        closures.packing = false;
+        iarg += 2;
+      } else {
+        need(iarg, 3, arg[iarg]);
+        closures.packing = true;
+        closures.packing_law.coefficient = number(arg[iarg + 1]);
+        closures.packing_law.exponent_n = number(arg[iarg + 2]);
+        closures.packing_law.exponent_p = number(arg[iarg + 3]);
+        if (!(closures.packing_law.coefficient > 0.0) || closures.packing_law.exponent_n < 1.0 ||
+            closures.packing_law.exponent_p < 0.0)
+          error->all(FLERR, "pair_style sdph/ktgf: packing needs Fr > 0, n >= 1, p >= 0");
+        iarg += 4;
+      }
+    } else if (keyword == "alpha/min") {
+      need(iarg, 1, arg[iarg]);
+      closures.packing_law.alpha_min = number(arg[iarg + 1]);
+      if (!(closures.packing_law.alpha_min > 0.0 && closures.packing_law.alpha_min < 1.0))
+        error->all(FLERR, "pair_style sdph/ktgf: alpha/min must be in (0,1)");
+      iarg += 2;
+    } else if (keyword == "packing/gap") {
+      need(iarg, 1, arg[iarg]);
+      closures.packing_law.gap = number(arg[iarg + 1]);
+      if (!(closures.packing_law.gap > 0.0))
+        error->all(FLERR, "pair_style sdph/ktgf: packing/gap must be > 0");
+      iarg += 2;
+    } else if (keyword == "mu/fr/max") {
+      need(iarg, 1, arg[iarg]);
+      closures.mu_fr_max = number(arg[iarg + 1]);
+      if (closures.mu_fr_max < 0.0)
+        error->all(FLERR, "pair_style sdph/ktgf: mu/fr/max must be >= 0");
+      iarg += 2;
+    } else if (keyword == "alpha/floor") {
+      need(iarg, 1, arg[iarg]);
+      closures.alpha_floor = number(arg[iarg + 1]);
+      if (!(closures.alpha_floor > 0.0 && closures.alpha_floor < 0.5))
+        error->all(FLERR, "pair_style sdph/ktgf: alpha/floor must be in (0,0.5)");
+      iarg += 2;
+    } else if (keyword == "cfl") {
+      need(iarg, 1, arg[iarg]);
+      cfl = number(arg[iarg + 1]);
+      if (!(cfl > 0.0 && cfl <= 1.0))
+        error->all(FLERR, "pair_style sdph/ktgf: cfl must be in (0,1]");
+      iarg += 2;
+    } else if (keyword == "dt/check") {
+      need(iarg, 1, arg[iarg]);
+      const std::string mode = arg[iarg + 1];
+      if (mode == "warn")
+        dt_check = DtCheck::WARN;
+      else if (mode == "error")
+        dt_check = DtCheck::ERROR;
+      else if (mode == "no")
+        dt_check = DtCheck::NONE;
+      else
+        error->all(FLERR, "pair_style sdph/ktgf: dt/check must be warn, error or no, not {}", mode);
+      iarg += 2;
+    } else if (keyword == "kinetic/pressure" || keyword == "viscosity" || keyword == "friction" ||
+               keyword == "conduction" || keyword == "dissipation" || keyword == "production" ||
+               keyword == "heat") {
+      need(iarg, 1, arg[iarg]);
+      const bool on = yes_no(arg[iarg + 1], arg[iarg], lmp);
+      if (keyword == "kinetic/pressure") closures.kinetic_pressure = on;
+      if (keyword == "viscosity") closures.viscosity = on;
+      if (keyword == "friction") closures.friction = on;
+      if (keyword == "conduction") closures.conduction = on;
+      if (keyword == "dissipation") closures.dissipation = on;
+      if (keyword == "production") production = on;
+      if (keyword == "heat") heat = on;
+      iarg += 2;
+    } else {
+      error->all(FLERR, "pair_style sdph/ktgf: unknown keyword {}", keyword);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J rho_s e phi alpha_max c_s kappa_s
+   pair_coeff I J file material-name
+   the material is a property of one type: I and J name the same type(s)
+------------------------------------------------------------------------- */
+
+void PairSDPHKTGF::coeff(int narg, char **arg)
+{
+  if (narg != 8 && narg != 4)
+    error->all(FLERR,
+               "Incorrect args for pair coefficients: pair_coeff I J rho_s e phi alpha_max c_s "
+               "kappa_s, or pair_coeff I J file material (pair_style sdph/ktgf)");
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+  utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+  if (ilo != jlo || ihi != jhi)
+    error->all(FLERR,
+               "pair_coeff sdph/ktgf: the material belongs to a type; use I I (or * *), "
+               "not {} {}",
+               arg[0], arg[1]);
+
+  sdph::SolidsMaterial m;
+  std::string where;
+  if (narg == 8) {
+    m.rho_s = utils::numeric(FLERR, arg[2], false, lmp);
+    m.restitution = utils::numeric(FLERR, arg[3], false, lmp);
+    m.friction_angle = utils::numeric(FLERR, arg[4], false, lmp) * M_PI / 180.0;
+    m.alpha_max = utils::numeric(FLERR, arg[5], false, lmp);
+    m.heat_capacity = utils::numeric(FLERR, arg[6], false, lmp);
+    m.conductivity = utils::numeric(FLERR, arg[7], false, lmp);
+    where = "pair_coeff sdph/ktgf";
+  } else {
+    m = read_material_file(arg[2], arg[3]);
+    where = fmt::format("pair_coeff sdph/ktgf: material {} in {}", arg[3], arg[2]);
+  }
+  set_material(ilo, ihi, m, where);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPHKTGF::set_material(int ilo, int ihi, const sdph::SolidsMaterial &m,
+                                const std::string &where)
+{
+  if (!(m.rho_s > 0.0)) error->all(FLERR, "{}: rho_s must be > 0", where);
+  if (!(m.restitution > 0.0 && m.restitution <= 1.0))
+    error->all(FLERR, "{}: e must be in (0,1]", where);
+  if (!(m.friction_angle >= 0.0 && m.friction_angle < 0.5 * M_PI))
+    error->all(FLERR, "{}: friction angle phi must be in [0,90) degrees", where);
+  if (!(m.alpha_max > 0.0 && m.alpha_max < 1.0))
+    error->all(FLERR, "{}: alpha_max must be in (0,1)", where);
+  if (closures.packing &&
+      !(m.alpha_max - closures.packing_law.gap > closures.packing_law.alpha_min))
+    error->all(FLERR, "{}: alpha_max {} must exceed alpha/min + packing/gap = {}", where,
+               m.alpha_max, closures.packing_law.alpha_min + closures.packing_law.gap);
+  if (!(m.heat_capacity > 0.0)) error->all(FLERR, "{}: c_s must be > 0", where);
+  if (!(m.conductivity >= 0.0)) error->all(FLERR, "{}: kappa_s must be >= 0", where);
+
+  for (int i = ilo; i <= ihi; i++) {
+    rho_s[i] = m.rho_s;
+    restitution[i] = m.restitution;
+    friction_angle[i] = m.friction_angle;
+    alpha_max[i] = m.alpha_max;
+    c_s[i] = m.heat_capacity;
+    kappa_s[i] = m.conductivity;
+    setflag[i][i] = 1;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   material file (potentials/*.sdph): lines "name rho_s e phi alpha_max c_s kappa_s",
+   read on rank 0 with LAMMPS's potential-file reader and broadcast
+------------------------------------------------------------------------- */
+
+sdph::SolidsMaterial PairSDPHKTGF::read_material_file(const std::string &file,
+                                                      const std::string &name)
+{
+  double values[6] = {0, 0, 0, 0, 0, 0};
+  int found = 0;
+  if (comm->me == 0) {
+    PotentialFileReader reader(lmp, file, "sdph/ktgf material");
+    char *line;
+    while ((line = reader.next_line(7))) {
+      try {
+        ValueTokenizer tokens(line);
+        if (tokens.next_string() != name) continue;
+        for (double &value : values) value = tokens.next_double();
+        found = 1;
+      } catch (TokenizerException &e) {
+        error->one(FLERR, "pair_coeff sdph/ktgf: bad line in material file {}: {}", file, e.what());
+      }
+      break;
+    }
+  }
+  MPI_Bcast(&found, 1, MPI_INT, 0, world);
+  if (!found) error->all(FLERR, "pair_coeff sdph/ktgf: no material {} in file {}", name, file);
+  MPI_Bcast(values, 6, MPI_DOUBLE, 0, world);
+  sdph::SolidsMaterial m;
+  m.rho_s = values[0];
+  m.restitution = values[1];
+  m.friction_angle = values[2] * M_PI / 180.0;
+  m.alpha_max = values[3];
+  m.heat_capacity = values[4];
+  m.conductivity = values[5];
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+sdph::SolidsMaterial PairSDPHKTGF::material(int type) const
+{
+  sdph::SolidsMaterial m;
+  m.rho_s = rho_s[type];
+  m.restitution = restitution[type];
+  m.friction_angle = friction_angle[type];
+  m.alpha_max = alpha_max[type];
+  m.heat_capacity = c_s[type];
+  m.conductivity = kappa_s[type];
+  return m;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPHKTGF::init_style()
+{
+  if (!dynamic_cast<AtomVecSDPH *>(atom->avec))
+    error->all(FLERR, "pair_style sdph/ktgf requires atom_style sdph");
+  if (domain->dimension != 2 && domain->dimension != 3)
+    error->all(FLERR, "pair_style sdph/ktgf: dimension must be 2 or 3");
+
+  // every particle needs a grain diameter for the closures
+  auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+  int bad = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!(avec->dmean[i] > 0.0) || !(atom->rho[i] > 0.0)) bad++;
+  int bad_all = 0;
+  MPI_Allreduce(&bad, &bad_all, 1, MPI_INT, MPI_SUM, world);
+  if (bad_all)
+    error->all(
+        FLERR,
+        "pair_style sdph/ktgf: {} atoms have dmean <= 0 or rho <= 0 (set them with set_sdph)",
+        bad_all);
+
+  bool integrator = false;
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, "sdph") == 0) integrator = true;
+  if (!integrator && comm->me == 0)
+    error->warning(FLERR,
+                   "pair_style sdph/ktgf without fix sdph: vest, rho, theta and temp are "
+                   "not integrated");
+
+  neighbor->request(this, instance_me);
+  dt_reported = dt_warned = false;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSDPHKTGF::init_one(int, int)
+{
+  return 2.0 * h;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPHKTGF::grow_peratom()
+{
+  if (atom->nmax <= nmax) return;
+  nmax = atom->nmax;
+  memory->destroy(gradv);
+  memory->destroy(stress);
+  memory->destroy(sound_speed);
+  memory->destroy(theta_conductivity);
+  memory->destroy(heat_conductivity);
+  memory->destroy(pressure);
+  memory->destroy(packing_pressure);
+  memory->create(gradv, nmax, 9, "pair:gradv");
+  memory->create(stress, nmax, 6, "pair:stress");
+  memory->create(sound_speed, nmax, "pair:sound_speed");
+  memory->create(theta_conductivity, nmax, "pair:theta_conductivity");
+  memory->create(heat_conductivity, nmax, "pair:heat_conductivity");
+  memory->create(pressure, nmax, "pair:pressure");
+  memory->create(packing_pressure, nmax, "pair:packing_pressure");
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPHKTGF::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+  grow_peratom();
+  const int newton = force->newton_pair;
+
+  velocity_gradient_pass(newton);
+  if (newton) {
+    comm_stage = CommStage::GRADIENT;
+    comm->reverse_comm_pair(this);
+  }
+
+  double local_dt[2] = {infinity, infinity}, local_cmax = 0.0;
+  stress_pass(local_dt[0], local_dt[1], local_cmax);
+  comm_stage = CommStage::STRESS;
+  comm->forward_comm_pair(this);
+
+  force_pass(newton);
+  if (vflag_fdotr) virial_fdotr_compute();
+
+  check_time_step(local_dt[0], local_dt[1], local_cmax);
+}
+
+/* ----------------------------------------------------------------------
+   pass 1: (grad v)_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij  (PHYSICS.md 2)
+------------------------------------------------------------------------- */
+
+void PairSDPHKTGF::velocity_gradient_pass(int newton_pair)
+{
+  double **x = atom->x, **vest = atom->vest;
+  double *rmass = atom->rmass, *rho = atom->rho;
+  const int nlocal = atom->nlocal;
+  const int nzero = newton_pair ? nlocal + atom->nghost : nlocal;
+  const int dimension = domain->dimension;
+  const double cutsq_all = 4.0 * h * h;
+
+  for (int i = 0; i < nzero; i++)
+    for (int k = 0; k < 9; k++) gradv[i][k] = 0.0;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      if (rsq >= cutsq_all) continue;
+      const double wf = sdph::cubic_spline_gradient_factor(sqrt(rsq), h, dimension);
+      const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1],
+                            vest[j][2] - vest[i][2]};
+      // grad_i W_ij = del wf; the j side has (v_i - v_j) (x) grad_j W_ji = dv (x) del wf too
+      const double wi = rmass[j] / rho[j] * wf, wj = rmass[i] / rho[i] * wf;
+      for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) {
+          const double g = dv[a] * del[b];
+          gradv[i][3 * a + b] += wi * g;
+          if (newton_pair || j < nlocal) gradv[j][3 * a + b] += wj * g;
+        }
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pass 2: closures, stress and local rates of each owned particle
+------------------------------------------------------------------------- */
+
+void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusion,
+                               double &local_cmax)
+{
+  auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+  double *rho = atom->rho, **vest = atom->vest;
+  double *theta = avec->theta, *dtheta = avec->dtheta, *dmean = avec->dmean;
+  const int *type = atom->type;
+  const tagint *tag = atom->tag;
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0; i < nlocal; i++) {
+    const int itype = type[i];
+    const sdph::SolidsMaterial m = material(itype);
+    const sdph::SolidsState s =
+        sdph::evaluate_solids_state(m, closures, rho[i], theta[i], dmean[i]);
+
+    const double *G = gradv[i];
+    double D[3][3];
+    for (int a = 0; a < 3; a++)
+      for (int b = 0; b < 3; b++) D[a][b] = 0.5 * (G[3 * a + b] + G[3 * b + a]);
+    const double divv = G[0] + G[4] + G[8];
+
+    // Schaeffer frictional viscosity on the packing pressure (PHYSICS.md 3, T1-29)
+    double mu_fr = 0.0;
+    if (closures.friction && s.packing_pressure > 0.0)
+      mu_fr = sdph::schaeffer_viscosity(s.packing_pressure, m.friction_angle,
+                                        sdph::deviatoric_second_invariant(D), closures.mu_fr_max);
+    const double mu = s.shear_viscosity + mu_fr;
+
+    // sigma = -p I + alpha mu (grad v + grad v^T) + alpha (lambda - 2/3 mu) div v I  (T1-6)
+    const double shear = 2.0 * s.alpha * mu;
+    const double normal = -s.pressure + s.alpha * (s.bulk_viscosity - 2.0 / 3.0 * mu) * divv;
+    stress[i][XX] = normal + shear * D[0][0];
+    stress[i][YY] = normal + shear * D[1][1];
+    stress[i][ZZ] = normal + shear * D[2][2];
+    stress[i][XY] = shear * D[0][1];
+    stress[i][XZ] = shear * D[0][2];
+    stress[i][YZ] = shear * D[1][2];
+    sound_speed[i] = sqrt(std::max(s.sound_speed2, 0.0));
+    theta_conductivity[i] = s.conductivity;
+    heat_conductivity[i] = heat ? s.alpha * m.conductivity : 0.0;
+    pressure[i] = s.pressure;
+    packing_pressure[i] = s.packing_pressure;
+
+    bool finite = std::isfinite(sound_speed[i]) && std::isfinite(s.conductivity) &&
+        std::isfinite(s.dissipation);
+    for (int k = 0; k < 6; k++) finite = finite && std::isfinite(stress[i][k]);
+    if (!finite)
+      error->one(FLERR,
+                 "pair_style sdph/ktgf: non-finite stress at atom {} (rho {}, theta {}, dmean {}) "
+                 "on step {}",
+                 tag[i], rho[i], theta[i], dmean[i], update->ntimestep);
+
+    // collisional dissipation: (3/2) rho dTheta/dt = ... - gamma  (T1-21, T1-23)
+    dtheta[i] -= 2.0 / 3.0 * s.dissipation / rho[i];
+
+    // explicit limits: sound + advection, viscous, Theta and heat diffusion (PHYSICS.md 2)
+    const double speed =
+        sqrt(vest[i][0] * vest[i][0] + vest[i][1] * vest[i][1] + vest[i][2] * vest[i][2]);
+    local_dt_sound =
+        std::min(local_dt_sound, sdph::sound_speed_time_step(h, sound_speed[i], speed, cfl));
+    local_cmax = std::max(local_cmax, sound_speed[i]);
+    const double nu = s.alpha * (mu + s.bulk_viscosity) / rho[i];
+    const double theta_diffusivity = s.conductivity / (1.5 * rho[i]);
+    const double heat_diffusivity = heat_conductivity[i] / (rho[i] * m.heat_capacity);
+    const double diffusivity = std::max({nu, theta_diffusivity, heat_diffusivity});
+    local_dt_diffusion =
+        std::min(local_dt_diffusion, sdph::diffusion_time_step(h, diffusivity, diffusion_number));
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pass 3: pair forces and rates (PHYSICS.md 2)
+   f_i    += m_i m_j (sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I) . grad_i W_ij
+   drho_i += m_j (v_i - v_j) . grad_i W_ij
+   (3/2) dTheta_i += -(1/2) m_j v_ij . (...) . grad_i W_ij     (the work of the pair on the
+                     mean flow, split evenly: returned exactly as granular heat, except the
+                     elastic work of the packing pressure p_fr)
+                   + (1/rho_i) div(k_Theta grad Theta)          (Cleary-Monaghan)
+   c_s dT_i       += (1/rho_i) div(k grad T)                    (Cleary-Monaghan)
+------------------------------------------------------------------------- */
+
+void PairSDPHKTGF::force_pass(int newton_pair)
+{
+  auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+  double **x = atom->x, **vest = atom->vest, **f = atom->f;
+  double *rmass = atom->rmass, *rho = atom->rho, *drho = atom->drho;
+  double *theta = avec->theta, *dtheta = avec->dtheta, *temp = avec->temp, *dtemp = avec->dtemp;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal;
+  const int dimension = domain->dimension;
+  const double cutsq_all = 4.0 * h * h;
+  const double eta2 = 0.01 * h * h;
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const double mi = rmass[i], rhoi = rho[i];
+    const double inv_rhoi2 = 1.0 / (rhoi * rhoi);
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      if (rsq >= cutsq_all) continue;
+      const double wf = sdph::cubic_spline_gradient_factor(sqrt(rsq), h, dimension);
+      const double gw[3] = {del[0] * wf, del[1] * wf, del[2] * wf};
+      const double vij[3] = {vest[i][0] - vest[j][0], vest[i][1] - vest[j][1],
+                             vest[i][2] - vest[j][2]};
+      const double mj = rmass[j], rhoj = rho[j];
+      const double inv_rhoj2 = 1.0 / (rhoj * rhoj);
+
+      // Monaghan artificial viscosity for approaching pairs
+      double pi_ij = 0.0;
+      const double vr = vij[0] * del[0] + vij[1] * del[1] + vij[2] * del[2];
+      if (vr < 0.0) {
+        const double mu = h * vr / (rsq + eta2);
+        const double c_ij = 0.5 * (sound_speed[i] + sound_speed[j]);
+        pi_ij = (-av_alpha * c_ij * mu + av_beta * mu * mu) / (0.5 * (rhoi + rhoj));
+      }
+
+      // S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, t = S . grad_i W_ij
+      double S[6];
+      for (int k = 0; k < 6; k++) S[k] = stress[i][k] * inv_rhoi2 + stress[j][k] * inv_rhoj2;
+      S[XX] -= pi_ij;
+      S[YY] -= pi_ij;
+      S[ZZ] -= pi_ij;
+      const double t[3] = {S[XX] * gw[0] + S[XY] * gw[1] + S[XZ] * gw[2],
+                           S[XY] * gw[0] + S[YY] * gw[1] + S[YZ] * gw[2],
+                           S[XZ] * gw[0] + S[YZ] * gw[1] + S[ZZ] * gw[2]};
+      const double mm = mi * mj;
+      const double fpair[3] = {mm * t[0], mm * t[1], mm * t[2]};
+      const double vgw = vij[0] * gw[0] + vij[1] * gw[1] + vij[2] * gw[2];
+      // work on the mean flow that becomes granular heat: all of it but that of the packing
+      // pressure, which is elastic (stored as e_el(rho) = int p_fr / rho^2 drho)
+      const double work = vij[0] * t[0] + vij[1] * t[1] + vij[2] * t[2] +
+          (packing_pressure[i] * inv_rhoi2 + packing_pressure[j] * inv_rhoj2) * vgw;
+
+      // conduction (Cleary & Monaghan 1999): r_ij . grad_i W_ij = rsq wf
+      const double cond = 4.0 * rsq * wf / ((rsq + eta2) * rhoi * rhoj);
+      double q_theta = 0.0, q_heat = 0.0;
+      const double kti = theta_conductivity[i], ktj = theta_conductivity[j];
+      if (kti + ktj > 0.0) q_theta = cond * kti * ktj / (kti + ktj) * (theta[i] - theta[j]);
+      const double khi = heat_conductivity[i], khj = heat_conductivity[j];
+      if (khi + khj > 0.0) q_heat = cond * khi * khj / (khi + khj) * (temp[i] - temp[j]);
+
+      f[i][0] += fpair[0];
+      f[i][1] += fpair[1];
+      f[i][2] += fpair[2];
+      drho[i] += mj * vgw;
+      if (production) dtheta[i] -= mj * work / 3.0;
+      dtheta[i] += 2.0 / 3.0 * mj * q_theta;
+      dtemp[i] += mj * q_heat / c_s[type[i]];
+      if (newton_pair || j < nlocal) {
+        f[j][0] -= fpair[0];
+        f[j][1] -= fpair[1];
+        f[j][2] -= fpair[2];
+        drho[j] += mi * vgw;
+        if (production) dtheta[j] -= mi * work / 3.0;
+        dtheta[j] -= 2.0 / 3.0 * mi * q_theta;
+        dtemp[j] -= mi * q_heat / c_s[type[j]];
+      }
+      if (evflag)
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], del[0],
+                     del[1], del[2]);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   global time-step limit; report it once per run, warn or stop when dt exceeds it
+------------------------------------------------------------------------- */
+
+void PairSDPHKTGF::check_time_step(double local_sound, double local_diffusion, double local_cmax)
+{
+  double local[2] = {local_sound, local_diffusion}, global[2];
+  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
+  MPI_Allreduce(&local_cmax, &max_sound_speed, 1, MPI_DOUBLE, MPI_MAX, world);
+  dt_sound = global[0];
+  dt_diffusion = global[1];
+  dt_limit = std::min(dt_sound, dt_diffusion);
+
+  if (!dt_reported) {
+    dt_reported = true;
+    if (comm->me == 0)
+      utils::logmesg(lmp,
+                     "pair sdph/ktgf: time-step limit {:.6g} s (sound {:.6g} s with max c = {:.6g} "
+                     "m/s, diffusion {:.6g} s); timestep {:.6g} s\n",
+                     dt_limit, dt_sound, max_sound_speed, dt_diffusion, update->dt);
+  }
+  if (update->dt > dt_limit) {
+    if (dt_check == DtCheck::ERROR)
+      error->all(FLERR,
+                 "pair_style sdph/ktgf: timestep {} exceeds the time-step limit {} (sound {}, "
+                 "diffusion {}) on step {}",
+                 update->dt, dt_limit, dt_sound, dt_diffusion, update->ntimestep);
+    if (dt_check == DtCheck::WARN && !dt_warned) {
+      dt_warned = true;
+      if (comm->me == 0)
+        error->warning(FLERR,
+                       "pair_style sdph/ktgf: timestep {} exceeds the time-step limit {} (sound "
+                       "{}, diffusion {}) on step {}",
+                       update->dt, dt_limit, dt_sound, dt_diffusion, update->ntimestep);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairSDPHKTGF::pack_forward_comm(int n, int *list_, double *buf, int, int *)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list_[k];
+    for (int c = 0; c < 6; c++) buf[m++] = stress[j][c];
+    buf[m++] = sound_speed[j];
+    buf[m++] = theta_conductivity[j];
+    buf[m++] = heat_conductivity[j];
+    buf[m++] = packing_pressure[j];
+  }
+  return m;
+}
+
+void PairSDPHKTGF::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    for (int c = 0; c < 6; c++) stress[i][c] = buf[m++];
+    sound_speed[i] = buf[m++];
+    theta_conductivity[i] = buf[m++];
+    heat_conductivity[i] = buf[m++];
+    packing_pressure[i] = buf[m++];
+  }
+}
+
+int PairSDPHKTGF::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < 9; c++) buf[m++] = gradv[i][c];
+  return m;
+}
+
+void PairSDPHKTGF::unpack_reverse_comm(int n, int *list_, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list_[k];
+    for (int c = 0; c < 9; c++) gradv[j][c] += buf[m++];
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairSDPHKTGF::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int i = 1; i <= atom->ntypes; i++) {
+    fwrite(&setflag[i][i], sizeof(int), 1, fp);
+    if (setflag[i][i]) {
+      const double values[6] = {rho_s[i],     restitution[i], friction_angle[i],
+                                alpha_max[i], c_s[i],         kappa_s[i]};
+      fwrite(values, sizeof(double), 6, fp);
+    }
+  }
+}
+
+void PairSDPHKTGF::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  allocate();
+  const int me = comm->me;
+  for (int i = 1; i <= atom->ntypes; i++) {
+    if (me == 0) utils::sfread(FLERR, &setflag[i][i], sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&setflag[i][i], 1, MPI_INT, 0, world);
+    if (setflag[i][i]) {
+      double values[6];
+      if (me == 0) utils::sfread(FLERR, values, sizeof(double), 6, fp, nullptr, error);
+      MPI_Bcast(values, 6, MPI_DOUBLE, 0, world);
+      rho_s[i] = values[0];
+      restitution[i] = values[1];
+      friction_angle[i] = values[2];
+      alpha_max[i] = values[3];
+      c_s[i] = values[4];
+      kappa_s[i] = values[5];
+    }
+  }
+}
+
+void PairSDPHKTGF::write_restart_settings(FILE *fp)
+{
+  const sdph::PackingLaw &law = closures.packing_law;
+  const double reals[12] = {h,
+                            av_alpha,
+                            av_beta,
+                            cfl,
+                            law.coefficient,
+                            law.exponent_n,
+                            law.exponent_p,
+                            law.alpha_min,
+                            law.gap,
+                            closures.alpha_floor,
+                            closures.mu_fr_max,
+                            diffusion_number};
+  const int flags[11] = {static_cast<int>(closures.g0_model),
+                         closures.kinetic_pressure,
+                         closures.viscosity,
+                         closures.friction,
+                         closures.packing,
+                         closures.conduction,
+                         closures.dissipation,
+                         production,
+                         heat,
+                         static_cast<int>(dt_check),
+                         0};
+  fwrite(reals, sizeof(double), 12, fp);
+  fwrite(flags, sizeof(int), 11, fp);
+}
+
+void PairSDPHKTGF::read_restart_settings(FILE *fp)
+{
+  double reals[12];
+  int flags[11];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, reals, sizeof(double), 12, fp, nullptr, error);
+    utils::sfread(FLERR, flags, sizeof(int), 11, fp, nullptr, error);
+  }
+  MPI_Bcast(reals, 12, MPI_DOUBLE, 0, world);
+  MPI_Bcast(flags, 11, MPI_INT, 0, world);
+  sdph::PackingLaw &law = closures.packing_law;
+  h = reals[0];
+  av_alpha = reals[1];
+  av_beta = reals[2];
+  cfl = reals[3];
+  law.coefficient = reals[4];
+  law.exponent_n = reals[5];
+  law.exponent_p = reals[6];
+  law.alpha_min = reals[7];
+  law.gap = reals[8];
+  closures.alpha_floor = reals[9];
+  closures.mu_fr_max = reals[10];
+  diffusion_number = reals[11];
+  closures.g0_model = static_cast<sdph::RadialDistribution>(flags[0]);
+  closures.kinetic_pressure = flags[1];
+  closures.viscosity = flags[2];
+  closures.friction = flags[3];
+  closures.packing = flags[4];
+  closures.conduction = flags[5];
+  closures.dissipation = flags[6];
+  production = flags[7];
+  heat = flags[8];
+  dt_check = static_cast<DtCheck>(flags[9]);
+}
+
+/* ----------------------------------------------------------------------
+   agreed interface (PHYSICS/DESIGN): per type rho_s, restitution, c_s, kappa_s (dim 1,
+   1..ntypes), alpha_max, friction_angle (rad); scalars h, dt_limit (dim 0);
+   per local atom "pressure" (solids pressure of the last force computation, dim 1)
+------------------------------------------------------------------------- */
+
+void *PairSDPHKTGF::extract(const char *name, int &dim)
+{
+  dim = 1;
+  if (strcmp(name, "rho_s") == 0) return (void *) rho_s;
+  if (strcmp(name, "restitution") == 0) return (void *) restitution;
+  if (strcmp(name, "c_s") == 0) return (void *) c_s;
+  if (strcmp(name, "kappa_s") == 0) return (void *) kappa_s;
+  if (strcmp(name, "alpha_max") == 0) return (void *) alpha_max;
+  if (strcmp(name, "friction_angle") == 0) return (void *) friction_angle;
+  if (strcmp(name, "pressure") == 0) return (void *) pressure;
+  dim = 0;
+  if (strcmp(name, "h") == 0) return (void *) &h;
+  if (strcmp(name, "dt_limit") == 0) return (void *) &dt_limit;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairSDPHKTGF::memory_usage()
+{
+  return static_cast<double>(nmax) * (9 + 6 + 5) * sizeof(double);
+}

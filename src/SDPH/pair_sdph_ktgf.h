@@ -1,0 +1,94 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SDPH package for LAMMPS: pair_style sdph/ktgf, the solid pseudo-fluid of
+   SDPH (PHYSICS.md sections 2-3, doc/pair_sdph_ktgf.rst): KTGF stress,
+   packing pressure, Monaghan artificial viscosity, and the rates drho,
+   dtheta, dtemp.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+// clang-format off
+PairStyle(sdph/ktgf,PairSDPHKTGF);
+// clang-format on
+#else
+
+#ifndef LMP_PAIR_SDPH_KTGF_H
+#define LMP_PAIR_SDPH_KTGF_H
+
+#include "pair.h"
+#include "sdph_ktgf.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class PairSDPHKTGF : public Pair {
+ public:
+  PairSDPHKTGF(class LAMMPS *);
+  ~PairSDPHKTGF() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+
+  void *extract(const char *, int &) override;
+  double memory_usage() override;
+
+ private:
+  enum class DtCheck { NONE, WARN, ERROR };
+  enum class CommStage { GRADIENT, STRESS };
+
+  // settings
+  double h;                    // smoothing length (kernel support 2h)
+  double av_alpha, av_beta;    // Monaghan artificial viscosity
+  double cfl;                  // Courant number of the sound-speed limit
+  double diffusion_number;     // coefficient of the h^2/nu limits
+  bool production, heat;       // stress work into Theta; grain heat conduction
+  DtCheck dt_check;
+  sdph::ClosureSettings closures;
+
+  // per type (1..ntypes): the material
+  double *rho_s, *restitution, *friction_angle, *alpha_max, *c_s, *kappa_s;
+
+  // per atom (local + ghost), grown with atom->nmax
+  int nmax;
+  double **gradv;                // (grad v)_ab = d v_a / d x_b, row-major 9 values
+  double **stress;               // sigma: xx yy zz xy xz yz
+  double *sound_speed;           // c = sqrt(d p_s / d rho)
+  double *theta_conductivity;    // k_Theta
+  double *heat_conductivity;     // alpha_s kappa_s
+  double *pressure;              // p_s (local atoms; diagnostics)
+  double *packing_pressure;      // p_fr, whose work is elastic, not granular heat
+  CommStage comm_stage;
+
+  // time-step limits of the last force computation (all ranks)
+  double dt_limit, dt_sound, dt_diffusion, max_sound_speed;
+  bool dt_reported, dt_warned;
+
+  void allocate();
+  void grow_peratom();
+  void set_material(int ilo, int ihi, const sdph::SolidsMaterial &, const std::string &where);
+  sdph::SolidsMaterial read_material_file(const std::string &file, const std::string &name);
+  sdph::SolidsMaterial material(int type) const;
+  void velocity_gradient_pass(int newton_pair);
+  void stress_pass(double &local_dt_sound, double &local_dt_diffusion, double &local_cmax);
+  void force_pass(int newton_pair);
+  void check_time_step(double, double, double);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
