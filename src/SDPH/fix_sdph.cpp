@@ -99,6 +99,9 @@ void FixSDPH::setup_pre_force(int)
   for (int i = 0; i < nlocal; i++)
     if (mask[i] & groupbit)
       for (int k = 0; k < 3; k++) vest[i][k] = v[i][k];
+  // ghosts were built before this (borders): bring their vest up to date too, or pairs
+  // with ghosts see a stale vest in the first force computation
+  comm->forward_comm();
 }
 
 /* ----------------------------------------------------------------------

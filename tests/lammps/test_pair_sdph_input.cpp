@@ -1,0 +1,235 @@
+// pair_style sdph/ktgf and fix sdph: the extract() interface, the material file, the
+// time-step limit, restarts and bad input.
+#include "lammps_fixture.h"
+
+#include "atom.h"
+#include "fix.h"
+#include "force.h"
+#include "lammps.h"
+#include "modify.h"
+#include "pair.h"
+#include "sdph_ktgf.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sdph_test;
+
+namespace {
+
+// A uniform 2-D bed of one material at rest.
+const char *uniform_bed = R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p p p
+lattice sq 0.0057 origin 0.5 0.5 0
+region box block 0 6 0 6 -0.5 0.5
+create_box 2 box
+create_atoms 1 box
+set_sdph all mass $(0.55*3060*0.0057^2) rho $(0.55*3060) dmean 285e-6 theta 1e-3 temp 300
+fix 2d all enforce2d
+)";
+
+const char *pair_lines = R"(
+pair_style sdph/ktgf 0.00684
+pair_coeff 1 1 3060 0.9 30 0.63 840 1.0
+pair_coeff 2 2 2500 0.8 25 0.60 700 2.0
+fix int all sdph
+timestep 1e-5
+)";
+
+double *extract(LAMMPS_NS::LAMMPS *lmp, const char *name, int expected_dim)
+{
+  int dim = -1;
+  auto *p = static_cast<double *>(lmp->force->pair->extract(name, dim));
+  EXPECT_NE(p, nullptr) << name;
+  EXPECT_EQ(dim, expected_dim) << name;
+  return p;
+}
+
+std::string first_error(const std::string &setup, const std::string &bad)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), setup);
+  return error_message([&] {
+    commands(lmp.get(), bad);
+  });
+}
+
+}    // namespace
+
+TEST(PairSDPHKTGFInput, ExtractGivesTheAgreedPerTypeArraysAndScalars)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), uniform_bed);
+  commands(lmp.get(), pair_lines);
+  commands(lmp.get(), "run 0");
+  EXPECT_EQ(extract(lmp.get(), "rho_s", 1)[1], 3060.0);
+  EXPECT_EQ(extract(lmp.get(), "rho_s", 1)[2], 2500.0);
+  EXPECT_EQ(extract(lmp.get(), "restitution", 1)[2], 0.8);
+  EXPECT_EQ(extract(lmp.get(), "c_s", 1)[1], 840.0);
+  EXPECT_EQ(extract(lmp.get(), "kappa_s", 1)[2], 2.0);
+  EXPECT_EQ(*extract(lmp.get(), "h", 0), 0.00684);
+  EXPECT_NEAR(extract(lmp.get(), "friction_angle", 1)[1], M_PI / 6, 1e-15);
+  int dim = 0;
+  EXPECT_EQ(lmp->force->pair->extract("no_such_thing", dim), nullptr);
+}
+
+// The time-step limit at rest is the shorter of cfl h / c, c^2 = dp_s/drho from the closures,
+// and 0.125 h^2 / nu with the viscous diffusivity nu = alpha (mu_s + lambda_s) / rho (here
+// mu_s includes the capped frictional viscosity of a packed bed at rest); fix sdph reports
+// it as its third output.
+TEST(PairSDPHKTGFInput, TimeStepLimitFromThePseudoSoundSpeed)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), uniform_bed);
+  commands(lmp.get(), pair_lines);
+  commands(lmp.get(), "run 0");
+  sdph::SolidsMaterial m;
+  m.rho_s = 3060;
+  m.restitution = 0.9;
+  m.friction_angle = M_PI / 6;
+  m.alpha_max = 0.63;
+  m.heat_capacity = 840;
+  m.conductivity = 1.0;
+  const sdph::SolidsState s =
+      sdph::evaluate_solids_state(m, sdph::ClosureSettings(), 0.55 * 3060, 1e-3, 285e-6);
+  const double sound = 0.25 * 0.00684 / std::sqrt(s.sound_speed2);
+  const double mu = s.shear_viscosity + sdph::ClosureSettings().mu_fr_max;
+  const double viscous = 0.125 * 0.00684 * 0.00684 * 0.55 * 3060 / (0.55 * (mu + s.bulk_viscosity));
+  const double expected = std::min(sound, viscous);
+  EXPECT_LT(viscous, sound);
+  const double limit = *extract(lmp.get(), "dt_limit", 0);
+  EXPECT_NEAR(limit, expected, 1e-12 * expected);
+  auto *fix = lmp->modify->fix[lmp->modify->find_fix("int")];
+  EXPECT_EQ(fix->compute_vector(2), limit);
+
+  // a run whose dt exceeds the limit stops when asked to
+  commands(lmp.get(),
+           "pair_style sdph/ktgf 0.00684 dt/check error\n"
+           "pair_coeff 1 1 3060 0.9 30 0.63 840 1.0\n"
+           "pair_coeff 2 2 2500 0.8 25 0.60 700 2.0\n"
+           "timestep 1e-2");
+  const std::string message = error_message([&] {
+    commands(lmp.get(), "run 1");
+  });
+  EXPECT_NE(message.find("exceeds the time-step limit"), std::string::npos) << message;
+}
+
+TEST(PairSDPHKTGFInput, MaterialFileGivesTheSameForcesAsCoefficients)
+{
+  const std::string file = source_path("potentials/sdph_materials.sdph");
+  auto a = make_lammps();
+  commands(a.get(), uniform_bed);
+  commands(a.get(), "displace_atoms all random 0.0005 0.0005 0 77 units box");
+  commands(a.get(),
+           "pair_style sdph/ktgf 0.00684\npair_coeff * * 3060 0.9 30 0.63 840 1.0\n"
+           "fix int all sdph\nrun 0");
+  auto b = make_lammps();
+  commands(b.get(), uniform_bed);
+  commands(b.get(), "displace_atoms all random 0.0005 0.0005 0 77 units box");
+  commands(b.get(),
+           "pair_style sdph/ktgf 0.00684\npair_coeff * * " + file +
+               " case-A-285um\nfix int all sdph\nrun 0");
+  double fmax = 0.0;
+  for (int i = 0; i < a->atom->nlocal; i++)
+    for (int k = 0; k < 2; k++) {
+      EXPECT_EQ(a->atom->f[i][k], b->atom->f[i][k]);
+      fmax = std::max(fmax, std::fabs(a->atom->f[i][k]));
+    }
+  EXPECT_GT(fmax, 0.0);
+  const std::string message = first_error(
+      uniform_bed, "pair_style sdph/ktgf 0.00684\npair_coeff * * " + file + " unobtainium");
+  EXPECT_NE(message.find("no material unobtainium"), std::string::npos) << message;
+}
+
+TEST(PairSDPHKTGFInput, RestartKeepsSettingsCoefficientsAndFloorCount)
+{
+  const std::string file = scratch_dir("pair_sdph_restart") + "/bed.restart";
+  auto a = make_lammps();
+  commands(a.get(), uniform_bed);
+  commands(a.get(), "displace_atoms all random 0.0005 0.0005 0 77 units box");
+  commands(a.get(),
+           "pair_style sdph/ktgf 0.00684 g0 carnahan-starling alpha 0.3 beta 0.4 "
+           "mu/fr/max 50 heat no\n"
+           "pair_coeff 1 1 3060 0.9 30 0.63 840 1.0\n"
+           "pair_coeff 2 2 2500 0.8 25 0.60 700 2.0\n"
+           "fix int all sdph\ntimestep 1e-5\nrun 20\nwrite_restart " +
+               file);
+  auto b = make_lammps();
+  commands(b.get(), "read_restart " + file + "\nfix int all sdph\nfix 2d all enforce2d\nrun 0");
+  commands(a.get(), "run 0");
+  EXPECT_EQ(*extract(b.get(), "h", 0), 0.00684);
+  EXPECT_EQ(extract(b.get(), "rho_s", 1)[2], 2500.0);
+  for (int i = 0; i < a->atom->nlocal; i++) {
+    const int j = b->atom->map(a->atom->tag[i]);
+    ASSERT_GE(j, 0);
+    for (int k = 0; k < 2; k++) EXPECT_DOUBLE_EQ(a->atom->f[i][k], b->atom->f[j][k]);
+  }
+}
+
+TEST(PairSDPHKTGFInput, BadInputGivesClearErrors)
+{
+  auto expect_error = [](const std::string &setup, const std::string &bad,
+                         const std::string &fragment) {
+    const std::string message = first_error(setup, bad);
+    EXPECT_NE(message.find(fragment), std::string::npos)
+        << "input: " << bad << "\nmessage: " << message;
+  };
+  const std::string bed = uniform_bed;
+  const std::string style = "pair_style sdph/ktgf 0.00684\n";
+  expect_error(bed, "pair_style sdph/ktgf 0", "pair_style sdph/ktgf: h must be > 0");
+  expect_error(bed, "pair_style sdph/ktgf -1", "pair_style sdph/ktgf: h must be > 0");
+  expect_error(bed, "pair_style sdph/ktgf", "expected h");
+  expect_error(bed, "pair_style sdph/ktgf 0.01 g0 magic", "g0 must be lun or carnahan-starling");
+  expect_error(bed, "pair_style sdph/ktgf 0.01 frobnicate 1", "unknown keyword frobnicate");
+  expect_error(bed, "pair_style sdph/ktgf 0.01 alpha -1", "alpha must be >= 0");
+  expect_error(bed, "pair_style sdph/ktgf 0.01 viscosity maybe", "viscosity must be yes or no");
+  expect_error(bed, "pair_style sdph/ktgf 0.01 alpha", "keyword alpha needs 1 value");
+  expect_error(bed, style + "pair_coeff 1 1 3060 1.1 30 0.63 840 1.0", "e must be in (0,1]");
+  expect_error(bed, style + "pair_coeff 1 1 -3060 0.9 30 0.63 840 1.0", "rho_s must be > 0");
+  expect_error(bed, style + "pair_coeff 1 1 3060 0.9 95 0.63 840 1.0", "friction angle");
+  expect_error(bed, style + "pair_coeff 1 1 3060 0.9 30 1.2 840 1.0", "alpha_max must be");
+  expect_error(bed, style + "pair_coeff 1 1 3060 0.9 30 0.51 840 1.0",
+               "must exceed alpha/min + packing/gap");
+  expect_error(bed, style + "pair_coeff 1 1 3060 0.9 30 0.63 0 1.0", "c_s must be > 0");
+  expect_error(bed, style + "pair_coeff 1 1 3060 0.9 30 0.63 840 -1", "kappa_s must be >= 0");
+  expect_error(bed, style + "pair_coeff 1 1 3060 0.9 30", "Incorrect args for pair coefficients");
+  expect_error(bed, style + "pair_coeff 1 2 3060 0.9 30 0.63 840 1.0", "use I I");
+  // missing coefficients of type 2
+  expect_error(bed, style + "pair_coeff 1 1 3060 0.9 30 0.63 840 1.0\nfix int all sdph\nrun 0",
+               "All pair coeffs are not set");
+  // grains without a diameter
+  expect_error(bed,
+               "set_sdph all dmean 0\n" + style +
+                   "pair_coeff * * 3060 0.9 30 0.63 840 1\n"
+                   "fix int all sdph\nrun 0",
+               "have dmean <= 0");
+  // wrong atom style
+  const std::string atomic = "units si\natom_style atomic\nregion box block 0 1 0 1 0 1\n"
+                             "create_box 1 box\ncreate_atoms 1 single 0.5 0.5 0.5\nmass 1 1\n";
+  expect_error(atomic, style + "pair_coeff * * 3060 0.9 30 0.63 840 1.0\nrun 0",
+               "pair_style sdph/ktgf requires atom_style sdph");
+  expect_error(atomic, "fix int all sdph", "fix sdph requires atom_style sdph");
+  expect_error(bed, "fix int all sdph theta/floor -1", "fix sdph: theta/floor must be >= 0");
+  expect_error(bed, "fix int all sdph move perhaps", "fix sdph: move must be yes or no");
+  expect_error(bed, "fix int all sdph wobble 1", "fix sdph: unknown keyword wobble");
+}
+
+// A run that produces non-finite values stops with an error naming the atom and field.
+TEST(PairSDPHKTGFInput, NonFiniteStateStopsTheRun)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), uniform_bed);
+  commands(lmp.get(),
+           "pair_style sdph/ktgf 0.00684\npair_coeff * * 3060 0.9 30 0.63 840 1.0\n"
+           "fix int all sdph\ntimestep 1e-5\nrun 0");
+  lmp->atom->v[3][0] = NAN;
+  const std::string message = error_message([&] {
+    commands(lmp.get(), "run 1");
+  });
+  EXPECT_NE(message.find("finite"), std::string::npos) << message;
+}
