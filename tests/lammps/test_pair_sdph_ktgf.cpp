@@ -350,6 +350,48 @@ run 0
   EXPECT_NEAR(hot + cold, 700.0, 1e-9);    // equal masses and c_s: the mean is kept
 }
 
+// A sinusoidal temperature profile in a bed at rest decays at the rate D q^2 of the heat
+// equation, D = alpha_s kappa_s / (rho c_s) = kappa_s / (rho_s c_s).
+TEST(PairSDPHKTGF, TemperatureWaveDecaysAtTheDiffusionRate)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p p p
+lattice sq 0.0057 origin 0.5 0.5 0
+region box block 0 24 0 4 -0.5 0.5
+create_box 1 box
+create_atoms 1 box
+variable t atom 300+10*sin(2*PI*x/(24*0.0057))
+set_sdph all mass $(0.45*3060*0.0057^2) rho $(0.45*3060) dmean 285e-6 theta 0 temp v_t
+pair_style sdph/ktgf 0.00684
+pair_coeff * * 3060 0.9 30 0.63 840 1000.0
+fix int all sdph
+fix 2d all enforce2d
+timestep 1e-3
+run 0
+)");
+  const double length = 24 * dx, q = 2 * M_PI / length;
+  auto amplitude = [&]() {
+    double a = 0.0;
+    const auto atoms = gather_atoms(lmp.get(), {"x", "temp"});
+    for (const auto &[id, f] : atoms) a += (f[1] - 300.0) * std::sin(q * f[0]);
+    return 2.0 * a / atoms.size();
+  };
+  const double a0 = amplitude();
+  commands(lmp.get(), "run 500");
+  const double a1 = amplitude();
+  const double rate = -std::log(a1 / a0) / 0.5;
+  const double expected = 1000.0 / (3060.0 * 840.0) * q * q;
+  EXPECT_NEAR(a0, 10.0, 1e-9);
+  EXPECT_NEAR(rate / expected, 1.0, 0.05);
+  std::cout << "[ measured ] temperature wave: decay rate " << rate << " 1/s vs D q^2 " << expected
+            << " 1/s (ratio " << rate / expected << ")\n";
+}
+
 // A packed 2-D bed on a floor of fixed boundary particles (fix sdph move no, whose density
 // follows the continuity equation: dynamic boundary particles) settles under gravity and
 // holds: mean alpha within the packing limits, no particle moves more than 0.25 h over
