@@ -56,12 +56,13 @@ bool yes_no(const char *value, const char *keyword, LAMMPS *lmp)
 
 PairSDPHKTGF::PairSDPHKTGF(LAMMPS *lmp) :
     Pair(lmp), h(0.0), av_alpha(0.1), av_beta(0.2), cfl(0.25), diffusion_number(0.125),
-    production(true), heat(true), dt_check(DtCheck::WARN), rho_s(nullptr), restitution(nullptr),
-    friction_angle(nullptr), alpha_max(nullptr), c_s(nullptr), kappa_s(nullptr), nmax(0),
-    gradv(nullptr), stress(nullptr), sound_speed(nullptr), theta_conductivity(nullptr),
-    heat_conductivity(nullptr), pressure(nullptr), packing_pressure(nullptr),
-    comm_stage(CommStage::GRADIENT), dt_limit(infinity), dt_sound(infinity), dt_diffusion(infinity),
-    max_sound_speed(0.0), dt_reported(false), dt_warned(false)
+    production(true), heat(true), dt_check(DtCheck::WARN), kernel(sdph::Kernel::CubicSpline),
+    rho_s(nullptr), restitution(nullptr), friction_angle(nullptr), alpha_max(nullptr), c_s(nullptr),
+    kappa_s(nullptr), nmax(0), gradv(nullptr), stress(nullptr), sound_speed(nullptr),
+    theta_conductivity(nullptr), heat_conductivity(nullptr), pressure(nullptr),
+    packing_pressure(nullptr), comm_stage(CommStage::GRADIENT), dt_limit(infinity),
+    dt_sound(infinity), dt_diffusion(infinity), max_sound_speed(0.0), dt_reported(false),
+    dt_warned(false)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -124,6 +125,7 @@ void PairSDPHKTGF::settings(int narg, char **arg)
   cfl = 0.25;
   production = heat = true;
   dt_check = DtCheck::WARN;
+  kernel = sdph::Kernel::CubicSpline;
 
   auto need = [&](int iarg, int count, const char *keyword) {
     if (iarg + count >= narg)
@@ -152,6 +154,16 @@ void PairSDPHKTGF::settings(int narg, char **arg)
       else
         error->all(FLERR, "pair_style sdph/ktgf: g0 must be lun or carnahan-starling, not {}",
                    model);
+      iarg += 2;
+    } else if (keyword == "kernel") {
+      need(iarg, 1, arg[iarg]);
+      const std::string name = arg[iarg + 1];
+      if (name == "cubic")
+        kernel = sdph::Kernel::CubicSpline;
+      else if (name == "wendland")
+        kernel = sdph::Kernel::WendlandC2;
+      else
+        error->all(FLERR, "pair_style sdph/ktgf: kernel must be cubic or wendland, not {}", name);
       iarg += 2;
     } else if (keyword == "packing") {
       need(iarg, 1, arg[iarg]);
@@ -467,7 +479,7 @@ void PairSDPHKTGF::velocity_gradient_pass(int newton_pair)
       const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       if (rsq >= cutsq_all) continue;
-      const double wf = sdph::cubic_spline_gradient_factor(sqrt(rsq), h, dimension);
+      const double wf = sdph::kernel_gradient_factor(kernel, sqrt(rsq), h, dimension);
       const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1],
                             vest[j][2] - vest[i][2]};
       // grad_i W_ij = del wf; the j side has (v_i - v_j) (x) grad_j W_ji = dv (x) del wf too
@@ -593,7 +605,7 @@ void PairSDPHKTGF::force_pass(int newton_pair)
       const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
       if (rsq >= cutsq_all) continue;
-      const double wf = sdph::cubic_spline_gradient_factor(sqrt(rsq), h, dimension);
+      const double wf = sdph::kernel_gradient_factor(kernel, sqrt(rsq), h, dimension);
       const double gw[3] = {del[0] * wf, del[1] * wf, del[2] * wf};
       const double vij[3] = {vest[i][0] - vest[j][0], vest[i][1] - vest[j][1],
                              vest[i][2] - vest[j][2]};
@@ -802,7 +814,7 @@ void PairSDPHKTGF::write_restart_settings(FILE *fp)
                          production,
                          heat,
                          static_cast<int>(dt_check),
-                         0};
+                         static_cast<int>(kernel)};
   fwrite(reals, sizeof(double), 12, fp);
   fwrite(flags, sizeof(int), 11, fp);
 }
@@ -840,6 +852,7 @@ void PairSDPHKTGF::read_restart_settings(FILE *fp)
   production = flags[7];
   heat = flags[8];
   dt_check = static_cast<DtCheck>(flags[9]);
+  kernel = static_cast<sdph::Kernel>(flags[10]);
 }
 
 /* ----------------------------------------------------------------------

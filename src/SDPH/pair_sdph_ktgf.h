@@ -15,6 +15,7 @@ PairStyle(sdph/ktgf,PairSDPHKTGF);
 #define LMP_PAIR_SDPH_KTGF_H
 
 #include "pair.h"
+#include "sdph_kernel.h"
 #include "sdph_ktgf.h"
 
 #include <string>
@@ -57,6 +58,7 @@ class PairSDPHKTGF : public Pair {
   double diffusion_number;     // coefficient of the h^2/nu limits
   bool production, heat;       // stress work into Theta; grain heat conduction
   DtCheck dt_check;
+  sdph::Kernel kernel;
   sdph::ClosureSettings closures;
 
   // per type (1..ntypes): the material

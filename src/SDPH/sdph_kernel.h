@@ -1,4 +1,5 @@
-// Cubic B-spline SPH kernel (Monaghan 2005), PHYSICS.md section 2; LAMMPS-free.
+// SPH kernels, support 2h: the cubic B-spline (Monaghan 2005; PHYSICS.md section 2) and,
+// as an option, the Wendland C2 kernel (Wendland 1995, Dehnen & Aly 2012); LAMMPS-free.
 #pragma once
 
 namespace sdph {
@@ -17,5 +18,20 @@ double cubic_spline_derivative(double r, double h, int dimension);
 
 // (1/r) dW/dr, finite at r = 0 (coincident particles): grad_i W_ij = (x_i - x_j) * this.
 double cubic_spline_gradient_factor(double r, double h, int dimension);
+
+// Wendland C2 with support 2h: W = a_D (1 - q/2)^4 (2q + 1), a_D = 7/(4 pi h^2) in 2-D,
+// 21/(16 pi h^3) in 3-D.  Its Fourier transform is positive, so it has no pairing /
+// compressive instability at large h / dx (Dehnen & Aly 2012), unlike the B-spline.
+double wendland_c2(double r, double h, int dimension);
+double wendland_c2_derivative(double r, double h, int dimension);
+double wendland_c2_gradient_factor(double r, double h, int dimension);
+
+enum class Kernel { CubicSpline, WendlandC2 };
+// (1/r) dW/dr of the chosen kernel
+inline double kernel_gradient_factor(Kernel kernel, double r, double h, int dimension)
+{
+  return kernel == Kernel::CubicSpline ? cubic_spline_gradient_factor(r, h, dimension)
+                                       : wendland_c2_gradient_factor(r, h, dimension);
+}
 
 }    // namespace sdph

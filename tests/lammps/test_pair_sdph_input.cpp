@@ -154,7 +154,7 @@ TEST(PairSDPHKTGFInput, RestartKeepsSettingsCoefficientsAndFloorCount)
   commands(a.get(), "displace_atoms all random 0.0005 0.0005 0 77 units box");
   commands(a.get(),
            "pair_style sdph/ktgf 0.00684 g0 carnahan-starling alpha 0.3 beta 0.4 "
-           "mu/fr/max 50 heat no\n"
+           "mu/fr/max 50 heat no kernel wendland\n"
            "pair_coeff 1 1 3060 0.9 30 0.63 840 1.0\n"
            "pair_coeff 2 2 2500 0.8 25 0.60 700 2.0\n"
            "fix int all sdph\ntimestep 1e-5\nrun 20\nwrite_restart " +
@@ -186,6 +186,7 @@ TEST(PairSDPHKTGFInput, BadInputGivesClearErrors)
   expect_error(bed, "pair_style sdph/ktgf", "expected h");
   expect_error(bed, "pair_style sdph/ktgf 0.01 g0 magic", "g0 must be lun or carnahan-starling");
   expect_error(bed, "pair_style sdph/ktgf 0.01 frobnicate 1", "unknown keyword frobnicate");
+  expect_error(bed, "pair_style sdph/ktgf 0.01 kernel gauss", "kernel must be cubic or wendland");
   expect_error(bed, "pair_style sdph/ktgf 0.01 alpha -1", "alpha must be >= 0");
   expect_error(bed, "pair_style sdph/ktgf 0.01 viscosity maybe", "viscosity must be yes or no");
   expect_error(bed, "pair_style sdph/ktgf 0.01 alpha", "keyword alpha needs 1 value");

@@ -64,3 +64,33 @@ TEST(Kernel, GradientFactorIsDerivativeOverDistance)
     EXPECT_EQ(cubic_spline_gradient_factor(2.0 * h, h, dim), 0.0);
   }
 }
+
+TEST(Kernel, WendlandC2HandValuesIntegralAndDerivative)
+{
+  const double h = 0.8;
+  EXPECT_DOUBLE_EQ(wendland_c2(0.0, h, 2), 7.0 / (4.0 * M_PI * h * h));
+  EXPECT_DOUBLE_EQ(wendland_c2(h, h, 3), 21.0 / (16.0 * M_PI * h * h * h) * 0.0625 * 3.0);
+  EXPECT_EQ(wendland_c2(2.0 * h, h, 2), 0.0);
+  const int n = 20000;
+  const double dr = 2.0 * h / n;
+  double plane = 0.0, space = 0.0;
+  for (int k = 0; k < n; k++) {
+    const double r = (k + 0.5) * dr;
+    plane += 2.0 * M_PI * r * wendland_c2(r, h, 2) * dr;
+    space += 4.0 * M_PI * r * r * wendland_c2(r, h, 3) * dr;
+  }
+  EXPECT_NEAR(plane, 1.0, 1e-7);
+  EXPECT_NEAR(space, 1.0, 1e-7);
+  for (int dim : {2, 3})
+    for (double q : {0.1, 0.7, 1.3, 1.9}) {
+      const double r = q * h, eps = 1e-6;
+      const double fd = (wendland_c2(r + eps, h, dim) - wendland_c2(r - eps, h, dim)) / (2 * eps);
+      EXPECT_NEAR(wendland_c2_derivative(r, h, dim), fd, 1e-7);
+      EXPECT_NEAR(wendland_c2_gradient_factor(r, h, dim), wendland_c2_derivative(r, h, dim) / r,
+                  1e-12);
+      EXPECT_EQ(kernel_gradient_factor(Kernel::WendlandC2, r, h, dim),
+                wendland_c2_gradient_factor(r, h, dim));
+      EXPECT_EQ(kernel_gradient_factor(Kernel::CubicSpline, r, h, dim),
+                cubic_spline_gradient_factor(r, h, dim));
+    }
+}
