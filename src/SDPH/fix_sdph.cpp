@@ -1,13 +1,13 @@
 /* ----------------------------------------------------------------------
    SDPH package for LAMMPS: fix sdph (PHYSICS.md section 2, DESIGN.md "one time step").
 
-   Velocity Verlet as fix sph does for the SPH package: a half kick of v and a half
-   step of the rates (rho, theta, temp) with the rates of the last force computation,
-   a full drift of x, the force computation (pair sdph/ktgf, fixes), then the second
-   half kick and half step with the new rates.  vest = v + dt f/m is the velocity
-   extrapolated to the end of the step, which the pair style uses for its
-   velocity-dependent terms.  Theta is floored after every half step; the number of
-   floor hits is the fix's output.
+   x, v: velocity Verlet as fix sph does for the SPH package (half kick, drift, force
+   computation, half kick); vest = v + dt f/m is the velocity extrapolated to the end
+   of the step, which the pair style uses for its velocity-dependent terms.
+   rho, theta, temp: trapezoidal rule with an explicit (Euler) predictor, so that the
+   force computation sees every field at the end of the step and the rates are
+   integrated to second order (doc/fix_sdph.rst).  Theta is floored after the predictor
+   and after the corrector; the number of floor hits is the fix's output.
 ------------------------------------------------------------------------- */
 
 #include "fix_sdph.h"
@@ -17,6 +17,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "memory.h"
 #include "pair.h"
 #include "update.h"
 
@@ -56,6 +57,12 @@ FixSDPH::FixSDPH(LAMMPS *lmp, int narg, char **arg) :
     }
   }
 
+  start_rates = nullptr;
+  FixSDPH::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  for (int i = 0; i < atom->nmax; i++)
+    start_rates[i][0] = start_rates[i][1] = start_rates[i][2] = 0.0;
+
   time_integrate = 1;
   restart_global = 1;
   scalar_flag = 1;
@@ -64,6 +71,14 @@ FixSDPH::FixSDPH(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 3;
   extvector = 0;
   global_freq = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+FixSDPH::~FixSDPH()
+{
+  atom->delete_callback(id, Atom::GROW);
+  memory->destroy(start_rates);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -105,10 +120,21 @@ void FixSDPH::setup_pre_force(int)
 }
 
 /* ----------------------------------------------------------------------
-   half step of rho, theta, temp with the current rates; floor theta
+   rho, theta, temp: trapezoidal rule with an explicit predictor.
+   initial_integrate: q* = q^n + dt qdot^n (the state the force computation sees, at the
+   same time as x^{n+1} and vest); final_integrate: q^{n+1} = q* + dt/2 (qdot* - qdot^n)
+   = q^n + dt/2 (qdot^n + qdot*).  Second order also when a rate depends on its own
+   variable (collisional cooling, conduction).
 ------------------------------------------------------------------------- */
 
-void FixSDPH::advance_rates(bool initial)
+int FixSDPH::floor_theta(double *theta, int i)
+{
+  if (theta[i] >= theta_floor) return 0;
+  theta[i] = theta_floor;
+  return 1;
+}
+
+void FixSDPH::predict_rates()
 {
   auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
   double *rho = atom->rho, *drho = atom->drho;
@@ -116,16 +142,33 @@ void FixSDPH::advance_rates(bool initial)
   double *temp = avec->temp, *dtemp = avec->dtemp;
   const int *mask = atom->mask;
   const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
-  if (initial) floor_hits_step = 0;
+  floor_hits_step = 0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    rho[i] += dth * drho[i];
-    theta[i] += dth * dtheta[i];
-    temp[i] += dth * dtemp[i];
-    if (theta[i] < theta_floor) {
-      theta[i] = theta_floor;
-      floor_hits_step++;
-    }
+    start_rates[i][0] = drho[i];
+    start_rates[i][1] = dtheta[i];
+    start_rates[i][2] = dtemp[i];
+    rho[i] += dtv * drho[i];
+    theta[i] += dtv * dtheta[i];
+    temp[i] += dtv * dtemp[i];
+    floor_hits_step += floor_theta(theta, i);
+  }
+}
+
+void FixSDPH::correct_rates()
+{
+  auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+  double *rho = atom->rho, *drho = atom->drho;
+  double *theta = avec->theta, *dtheta = avec->dtheta;
+  double *temp = avec->temp, *dtemp = avec->dtemp;
+  const int *mask = atom->mask;
+  const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    rho[i] += dth * (drho[i] - start_rates[i][0]);
+    theta[i] += dth * (dtheta[i] - start_rates[i][1]);
+    temp[i] += dth * (dtemp[i] - start_rates[i][2]);
+    floor_hits_step += floor_theta(theta, i);
   }
 }
 
@@ -138,7 +181,7 @@ void FixSDPH::initial_integrate(int)
   const int *mask = atom->mask;
   const int nlocal = (igroup == atom->firstgroup) ? atom->nfirst : atom->nlocal;
 
-  advance_rates(true);
+  predict_rates();
   // fixed particles (move no: dynamic boundary particles) keep x and v; their vest is v
   for (int i = 0; i < nlocal; i++) {
     if (!move && (mask[i] & groupbit))
@@ -171,7 +214,7 @@ void FixSDPH::final_integrate()
     const double dtfm = dtf / rmass[i];
     for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
   }
-  advance_rates(false);
+  correct_rates();
   floor_hits += floor_hits_step;
 
   // a run that produced non-finite values stops here, naming the atom and the field
@@ -240,4 +283,35 @@ void FixSDPH::restart(char *buf)
   memcpy(&total, buf, sizeof(double));
   restart_hits = static_cast<bigint>(total);
   floor_hits = 0;
+}
+
+/* ----------------------------------------------------------------------
+   per-atom start-of-step rates follow their atoms (exchange, sorting)
+------------------------------------------------------------------------- */
+
+void FixSDPH::grow_arrays(int nmax)
+{
+  memory->grow(start_rates, nmax, 3, "fix_sdph:start_rates");
+}
+
+void FixSDPH::copy_arrays(int i, int j, int)
+{
+  for (int k = 0; k < 3; k++) start_rates[j][k] = start_rates[i][k];
+}
+
+int FixSDPH::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < 3; k++) buf[k] = start_rates[i][k];
+  return 3;
+}
+
+int FixSDPH::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < 3; k++) start_rates[nlocal][k] = buf[k];
+  return 3;
+}
+
+double FixSDPH::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * 3 * sizeof(double);
 }

@@ -19,6 +19,7 @@ namespace LAMMPS_NS {
 class FixSDPH : public Fix {
  public:
   FixSDPH(class LAMMPS *, int, char **);
+  ~FixSDPH() override;
   int setmask() override;
   void init() override;
   void setup_pre_force(int) override;
@@ -30,6 +31,12 @@ class FixSDPH : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
 
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  double memory_usage() override;
+
  private:
   double dtv, dtf, dth;
   double theta_floor;
@@ -38,7 +45,13 @@ class FixSDPH : public Fix {
   bigint floor_hits_step;    // this rank, in the last step
   bigint restart_hits;       // total from a restart file (counted once, on rank 0)
 
-  void advance_rates(bool initial);
+  // rates of rho, theta, temp at the start of the step (the last force computation),
+  // kept from initial_integrate to final_integrate; they migrate with the atoms
+  double **start_rates;
+
+  void predict_rates();
+  void correct_rates();
+  int floor_theta(double *theta, int i);
 };
 
 }    // namespace LAMMPS_NS

@@ -223,6 +223,8 @@ fix 2d all enforce2d
         worst = std::max(worst, std::fabs(f[0] / expected - 1.0));
     }
     EXPECT_LT(worst, 0.01) << "relative deviation from Haff's law over 5 tau";
+    // fix sdph integrates the rates to second order: far better than the 1 % asked for
+    EXPECT_LT(worst, 1e-3);
     EXPECT_EQ(find_fix(lmp.get(), "int")->compute_scalar(), 0.0);
     std::cout << "[ measured ] Haff's law (" << model << ", tau = " << tau
               << " s, dt = tau/200): max relative error over 5 tau " << worst << "\n";

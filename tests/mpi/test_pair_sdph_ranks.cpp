@@ -2,6 +2,7 @@
 // 1e-10 relative over 100 steps), for newton_pair on and off, in 2-D and 3-D.
 #include "lammps_fixture.h"
 
+#include "atom.h"
 #include "lammps.h"
 
 #include <gtest/gtest.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <set>
 
 using namespace sdph_test;
 
@@ -36,7 +38,7 @@ variable m atom v_r*VOLUME
 variable th atom 1e-3*(1+0.5*sin(5*id))
 variable t atom 300+20*sin(2*id)
 set_sdph all mass v_m rho v_r dmean 285e-6 theta v_th temp v_t
-variable vx atom 0.3+0.05*sin(7*id)
+variable vx atom 2.5+0.05*sin(7*id)
 variable vy atom 0.05*cos(3*id)
 variable vz atom 0.04*sin(11*id)
 velocity all set v_vx v_vy VZ
@@ -62,7 +64,7 @@ fix int all sdph
 timestep 2e-5
 )";
   if (dimension == 2) s += "fix 2d all enforce2d\n";
-  return s + "run 100\n";
+  return s;
 }
 
 void compare_one_and_two_ranks(int dimension, bool newton)
@@ -79,9 +81,17 @@ void compare_one_and_two_ranks(int dimension, bool newton)
       (dimension == 2 ? "dimension 2\n" : "") + "newton " + (newton ? "on" : "off") +
       "\nread_data " + data + "\n";
   auto serial = make_lammps(MPI_COMM_SELF);
-  commands(serial.get(), read + run_script(dimension, newton));
+  commands(serial.get(), read + run_script(dimension, newton) + "run 100");
   auto parallel = make_lammps(MPI_COMM_WORLD);
-  commands(parallel.get(), read + run_script(dimension, newton));
+  commands(parallel.get(), read + run_script(dimension, newton) + "run 0");
+  std::set<long> owned_before;
+  for (int i = 0; i < parallel->atom->nlocal; i++) owned_before.insert(parallel->atom->tag[i]);
+  commands(parallel.get(), "run 100");
+  int moved = 0, moved_total = 0;
+  for (int i = 0; i < parallel->atom->nlocal; i++)
+    if (!owned_before.count(parallel->atom->tag[i])) moved++;
+  MPI_Allreduce(&moved, &moved_total, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_GT(moved_total, 4) << "atoms must change ranks for this test to mean anything";
   const auto one = gather_atoms(serial.get(), fields);
   const auto two = gather_atoms(parallel.get(), fields);
   ASSERT_EQ(one.size(), two.size());
@@ -95,7 +105,8 @@ void compare_one_and_two_ranks(int dimension, bool newton)
     }
   if (world_rank() == 0)
     std::cout << "[ measured ] " << dimension << "-D newton " << (newton ? "on" : "off")
-              << ": 1 vs 2 ranks worst relative difference after 100 steps " << worst << "\n";
+              << ": 1 vs 2 ranks worst relative difference after 100 steps " << worst << " ("
+              << moved_total << " atoms changed rank)\n";
 }
 
 }    // namespace
