@@ -23,9 +23,11 @@ for h in $h_list; do
   t_sph=$(pair_time "$work/sph.log")
   limit0=$(grep -m1 "pair sdph/ktgf: time-step limit" "$work/sdph.log")
   settled=$(grep "settled-limit" "$work/sdph.log" | grep -v print | tail -1)
+  limit1=$(grep "pair sdph/ktgf: time-step limit" "$work/sdph.log" | tail -1)
   awk -v h="$h" -v n="$atoms" -v s="$steps" -v a="$t_sdph" -v b="$t_sph" 'BEGIN {
     printf "case-A bed, h = %s m, %d particles, %d steps, 1 rank: pair sdph/ktgf %.3f us/particle-step, pair sph/taitwater %.3f us/particle-step (ratio %.2f)\n",
       h, n, s, 1e6 * a / (n * s), 1e6 * b / (n * s), a / b }'
   echo "  at rest (t = 0): ${limit0#pair }"
   echo "  ${settled#BENCH }"
+  echo "  settled: ${limit1#pair }"
 done

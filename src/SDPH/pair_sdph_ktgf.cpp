@@ -471,25 +471,35 @@ void PairSDPHKTGF::velocity_gradient_pass(int newton_pair)
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  size_t npairs = 0;
+  for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
+  pair_factor.resize(npairs);
+
+  size_t k_pair = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
+    for (int jj = 0; jj < numneigh[i]; jj++, k_pair++) {
       const int j = jlist[jj] & NEIGHMASK;
       const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-      if (rsq >= cutsq_all) continue;
-      const double wf = sdph::kernel_gradient_factor(kernel, sqrt(rsq), h, dimension);
+      // the kernel factor is kept for the force pass (same list, same order)
+      pair_factor[k_pair] =
+          rsq < cutsq_all ? sdph::kernel_gradient_factor(kernel, sqrt(rsq), h, dimension) : 0.0;
+      const double wf = pair_factor[k_pair];
+      if (wf == 0.0) continue;
       const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1],
                             vest[j][2] - vest[i][2]};
       // grad_i W_ij = del wf; the j side has (v_i - v_j) (x) grad_j W_ji = dv (x) del wf too
       const double wi = rmass[j] / rho[j] * wf, wj = rmass[i] / rho[i] * wf;
+      double *gi = gradv[i];
       for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++) {
-          const double g = dv[a] * del[b];
-          gradv[i][3 * a + b] += wi * g;
-          if (newton_pair || j < nlocal) gradv[j][3 * a + b] += wj * g;
-        }
+        for (int b = 0; b < 3; b++) gi[3 * a + b] += wi * dv[a] * del[b];
+      if (newton_pair || j < nlocal) {
+        double *gj = gradv[j];
+        for (int a = 0; a < 3; a++)
+          for (int b = 0; b < 3; b++) gj[3 * a + b] += wj * dv[a] * del[b];
+      }
     }
   }
 }
@@ -588,24 +598,23 @@ void PairSDPHKTGF::force_pass(int newton_pair)
   double *theta = avec->theta, *dtheta = avec->dtheta, *temp = avec->temp, *dtemp = avec->dtemp;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
-  const int dimension = domain->dimension;
-  const double cutsq_all = 4.0 * h * h;
   const double eta2 = 0.01 * h * h;
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+  size_t k_pair = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const double mi = rmass[i], rhoi = rho[i];
     const double inv_rhoi2 = 1.0 / (rhoi * rhoi);
     const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
+    for (int jj = 0; jj < numneigh[i]; jj++, k_pair++) {
+      const double wf = pair_factor[k_pair];    // from the velocity-gradient pass
+      if (wf == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
       const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-      if (rsq >= cutsq_all) continue;
-      const double wf = sdph::kernel_gradient_factor(kernel, sqrt(rsq), h, dimension);
       const double gw[3] = {del[0] * wf, del[1] * wf, del[2] * wf};
       const double vij[3] = {vest[i][0] - vest[j][0], vest[i][1] - vest[j][1],
                              vest[i][2] - vest[j][2]};

@@ -74,6 +74,7 @@ class PairSDPHKTGF : public Pair {
   double *pressure;              // p_s (local atoms; diagnostics)
   double *packing_pressure;      // p_fr, whose work is elastic, not granular heat
   CommStage comm_stage;
+  std::vector<double> pair_factor;    // (1/r) dW/dr of each listed pair, pass 1 -> pass 3
 
   // time-step limits of the last force computation (all ranks)
   double dt_limit, dt_sound, dt_diffusion, max_sound_speed;
