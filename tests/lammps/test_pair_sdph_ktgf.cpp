@@ -24,8 +24,7 @@ using LAMMPS_NS::AtomVecSDPH;
 
 namespace {
 
-constexpr double dx = 0.0057;         // particle spacing (paper)
-constexpr double h_test = 0.00684;    // 1.2 dx (see doc/pair_sdph_ktgf.rst on h/dx)
+constexpr double dx = 0.0057;    // particle spacing (paper)
 
 // A disordered periodic bed of two materials; densities straddle the packing onset
 // alpha_min = 0.5, velocities, Theta and T vary from atom to atom.
@@ -394,11 +393,13 @@ run 0
             << " 1/s (ratio " << rate / expected << ")\n";
 }
 
-// A packed 2-D bed on a floor of fixed boundary particles (fix sdph move no, whose density
-// follows the continuity equation: dynamic boundary particles) settles under gravity and
-// holds: mean alpha within the packing limits, no particle moves more than 0.25 h over
-// 1 s, and the solids pressure extrapolated to the floor equals the weight per area.
-TEST(PairSDPHKTGF, StaticBedSettlesAndHolds)
+// A packed 2-D bed (0.114 m wide and deep, alpha_s = 0.55) on a floor of fixed boundary
+// particles (fix sdph move no: their density follows the continuity equation, dynamic
+// boundary particles; they start at alpha_s = 0.58, about the density of the bed's bottom,
+// so that the bottom row is not squeezed into them) settles under gravity and holds:
+// mean alpha_s within the packing limits, no particle moves more than 0.02 h in 1 s, and
+// the solids pressure extrapolated to the floor equals the weight per area within 5 %.
+static void static_bed(double h, const std::string &options, const std::string &label)
 {
   auto lmp = make_lammps();
   commands(lmp.get(), R"(
@@ -417,7 +418,10 @@ create_atoms 2 region base
 group bed type 1
 group base type 2
 set_sdph all mass $(0.55*3060*0.0057^2) rho $(0.55*3060) dmean 285e-6 theta 0 temp 300
-pair_style sdph/ktgf 0.00684
+set_sdph base rho $(0.58*3060)
+)");
+  commands(lmp.get(), "pair_style sdph/ktgf " + fmt_double(h) + " " + options);
+  commands(lmp.get(), R"(
 pair_coeff * * 3060 0.9 30 0.63 840 1.0
 fix int bed sdph
 fix floor base sdph move no
@@ -426,7 +430,7 @@ fix 2d all enforce2d
 timestep 5e-5
 run 10000
 )");
-  const double h = 0.00684, width = 20 * dx, g = 9.81;
+  const double width = 20 * dx, g = 9.81;
   const auto settled = gather_atoms(lmp.get(), {"x", "y", "type"});
   commands(lmp.get(), "run 20000");
   const auto held = gather_atoms(lmp.get(), {"x", "y", "type", "mass", "rho"});
@@ -444,7 +448,7 @@ run 10000
   const double alpha_mean = alpha_sum / n;
   EXPECT_GT(alpha_mean, 0.5);
   EXPECT_LT(alpha_mean, 0.63);
-  EXPECT_LT(drift, 0.25 * h);
+  EXPECT_LT(drift, 0.02 * h);
 
   // solids pressure p_s(y) of the bed particles: hydrostatic fit over the interior rows
   // (excluding two rows at the floor and three at the free surface, where the kernel is
@@ -465,9 +469,20 @@ run 10000
   const double floor_pressure = (sp - slope * sy) / count;
   const double weight_per_area = mass * g / width;
   EXPECT_NEAR(floor_pressure / weight_per_area, 1.0, 0.05);
-  std::cout << "[ measured ] static bed: mean alpha_s " << alpha_mean
+  std::cout << "[ measured ] static bed (" << label << "): mean alpha_s " << alpha_mean
             << ", max displacement over 1 s " << drift << " m = " << drift / h
             << " h; floor pressure (fit) " << floor_pressure << " Pa vs weight/area "
             << weight_per_area << " Pa (ratio " << floor_pressure / weight_per_area
             << "), fitted dp/dy " << slope << " Pa/m vs -rho g " << -alpha_mean * 3060 * g << "\n";
+}
+
+TEST(PairSDPHKTGF, StaticBedSettlesAndHolds)
+{
+  static_bed(1.2 * dx, "", "cubic B-spline, h = 1.2 dx");
+}
+
+// The paper's h = 1.5 dx needs the Wendland kernel (doc/pair_sdph_ktgf.rst, "Choice of h").
+TEST(PairSDPHKTGF, StaticBedHoldsWithWendlandKernelAtPaperH)
+{
+  static_bed(1.5 * dx, "kernel wendland", "Wendland C2, h = 1.5 dx");
 }
