@@ -60,9 +60,8 @@ PairSDPHKTGF::PairSDPHKTGF(LAMMPS *lmp) :
     rho_s(nullptr), restitution(nullptr), friction_angle(nullptr), alpha_max(nullptr), c_s(nullptr),
     kappa_s(nullptr), nmax(0), gradv(nullptr), stress(nullptr), sound_speed(nullptr),
     theta_conductivity(nullptr), heat_conductivity(nullptr), pressure(nullptr),
-    packing_pressure(nullptr), comm_stage(CommStage::GRADIENT), dt_limit(infinity),
-    dt_sound(infinity), dt_diffusion(infinity), max_sound_speed(0.0), dt_reported(false),
-    dt_warned(false)
+    packing_pressure(nullptr), dt_limit(infinity), dt_sound(infinity), dt_diffusion(infinity),
+    max_sound_speed(0.0), dt_reported(false), dt_warned(false)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -436,15 +435,11 @@ void PairSDPHKTGF::compute(int eflag, int vflag)
   const int newton = force->newton_pair;
 
   velocity_gradient_pass(newton);
-  if (newton) {
-    comm_stage = CommStage::GRADIENT;
-    comm->reverse_comm_pair(this);
-  }
+  if (newton) comm->reverse_comm_pair(this);    // gradient contributions of ghosts
 
   double local_dt[2] = {infinity, infinity}, local_cmax = 0.0;
   stress_pass(local_dt[0], local_dt[1], local_cmax);
-  comm_stage = CommStage::STRESS;
-  comm->forward_comm_pair(this);
+  comm->forward_comm_pair(this);    // stress, c, conductivities, p_fr to the ghosts
 
   force_pass(newton);
   if (vflag_fdotr) virial_fdotr_compute();

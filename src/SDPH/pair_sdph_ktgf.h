@@ -49,7 +49,6 @@ class PairSDPHKTGF : public Pair {
 
  private:
   enum class DtCheck { NONE, WARN, ERROR };
-  enum class CommStage { GRADIENT, STRESS };
 
   // settings
   double h;                    // smoothing length (kernel support 2h)
@@ -66,14 +65,13 @@ class PairSDPHKTGF : public Pair {
 
   // per atom (local + ghost), grown with atom->nmax
   int nmax;
-  double **gradv;                // (grad v)_ab = d v_a / d x_b, row-major 9 values
-  double **stress;               // sigma: xx yy zz xy xz yz
-  double *sound_speed;           // c = sqrt(d p_s / d rho)
-  double *theta_conductivity;    // k_Theta
-  double *heat_conductivity;     // alpha_s kappa_s
-  double *pressure;              // p_s (local atoms; diagnostics)
-  double *packing_pressure;      // p_fr, whose work is elastic, not granular heat
-  CommStage comm_stage;
+  double **gradv;                     // (grad v)_ab = d v_a / d x_b, row-major 9 values
+  double **stress;                    // sigma: xx yy zz xy xz yz
+  double *sound_speed;                // c = sqrt(d p_s / d rho)
+  double *theta_conductivity;         // k_Theta
+  double *heat_conductivity;          // alpha_s kappa_s
+  double *pressure;                   // p_s (local atoms; diagnostics)
+  double *packing_pressure;           // p_fr, whose work is elastic, not granular heat
   std::vector<double> pair_factor;    // (1/r) dW/dr of each listed pair, pass 1 -> pass 3
 
   // time-step limits of the last force computation (all ranks)
