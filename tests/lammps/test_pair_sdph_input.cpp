@@ -157,13 +157,20 @@ TEST(PairSDPHKTGFInput, RestartKeepsSettingsCoefficientsAndFloorCount)
            "mu/fr/max 50 heat no kernel wendland\n"
            "pair_coeff 1 1 3060 0.9 30 0.63 840 1.0\n"
            "pair_coeff 2 2 2500 0.8 25 0.60 700 2.0\n"
-           "fix int all sdph\ntimestep 1e-5\nrun 20\nwrite_restart " +
+           "fix int all sdph theta/floor 2e-3\ntimestep 1e-5\nrun 20\nwrite_restart " +
                file);
   auto b = make_lammps();
-  commands(b.get(), "read_restart " + file + "\nfix int all sdph\nfix 2d all enforce2d\nrun 0");
+  commands(b.get(),
+           "read_restart " + file +
+               "\nfix int all sdph theta/floor 2e-3\nfix 2d all enforce2d\nrun 0");
   commands(a.get(), "run 0");
   EXPECT_EQ(*extract(b.get(), "h", 0), 0.00684);
   EXPECT_EQ(extract(b.get(), "rho_s", 1)[2], 2500.0);
+  // fix sdph carries its theta floor count through the restart file
+  auto *fix_a = a->modify->fix[a->modify->find_fix("int")];
+  auto *fix_b = b->modify->fix[b->modify->find_fix("int")];
+  EXPECT_GT(fix_a->compute_scalar(), 0.0);
+  EXPECT_EQ(fix_b->compute_scalar(), fix_a->compute_scalar());
   for (int i = 0; i < a->atom->nlocal; i++) {
     const int j = b->atom->map(a->atom->tag[i]);
     ASSERT_GE(j, 0);
