@@ -1,0 +1,60 @@
+#include "sdph_drag.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sdph {
+
+double beta_ergun(double alpha_s, double d, double slip, const GasTransport &gas)
+{
+  const double alpha_g = 1.0 - alpha_s;
+  return 150.0 * alpha_s * alpha_s * gas.mu_g / (alpha_g * d * d) +
+      1.75 * alpha_s * gas.rho_g * std::fabs(slip) / d;
+}
+
+double beta_wen_yu(double alpha_s, double d, double slip, const GasTransport &gas)
+{
+  const double alpha_g = 1.0 - alpha_s;
+  const double re = gas.rho_g * d * std::fabs(slip) / gas.mu_g;
+  const double are = alpha_g * re;
+  // C_D * |slip| written so that slip -> 0 stays finite (Stokes limit 24 mu / (alpha_g rho d))
+  double cd_slip;
+  if (are < 1000.0)
+    cd_slip = 24.0 * gas.mu_g / (alpha_g * gas.rho_g * d) * (1.0 + 0.15 * std::pow(are, 0.687));
+  else
+    cd_slip = 0.44 * std::fabs(slip);
+  return 0.75 * cd_slip * alpha_s * alpha_g * gas.rho_g / d * std::pow(alpha_g, -2.65);
+}
+
+double gidaspow_switch(double alpha_s)
+{
+  return std::atan(150.0 * 1.75 * (0.2 - alpha_s)) / M_PI + 0.5;
+}
+
+double beta_gidaspow(double alpha_s, double d, double slip, const GasTransport &gas)
+{
+  const double phi = gidaspow_switch(alpha_s);
+  return (1.0 - phi) * beta_ergun(alpha_s, d, slip, gas) + phi * beta_wen_yu(alpha_s, d, slip, gas);
+}
+
+double beta_group(double alpha_s, double dmean, double dvar, double slip, int dimension,
+                  const GasTransport &gas)
+{
+  if (dvar <= 0.0) return beta_gidaspow(alpha_s, dmean, slip, gas);
+  // Gauss-Hermite (probabilists', weight exp(-x^2/2)/sqrt(2 pi)) nodes and weights, n = 5
+  static const double x[5] = {-2.856970013872806, -1.355626179974266, 0.0, 1.355626179974266,
+                              2.856970013872806};
+  static const double w[5] = {0.011257411327721, 0.222075922005613, 0.533333333333333,
+                              0.222075922005613, 0.011257411327721};
+  const double sd = std::sqrt(dvar);
+  double num = 0.0, den = 0.0;
+  for (int q = 0; q < 5; q++) {
+    const double d = std::max(dmean + sd * x[q], 0.01 * dmean);
+    const double vol = dimension == 2 ? d * d : d * d * d;
+    num += w[q] * vol * beta_gidaspow(alpha_s, d, slip, gas);
+    den += w[q] * vol;
+  }
+  return num / den;
+}
+
+}    // namespace sdph

@@ -1,0 +1,117 @@
+// Structured Cartesian grid block of the gas solver (one rank's share plus ghost layers);
+// LAMMPS-free.  PHYSICS.md section 4.
+//
+// Layout (a MAC / staggered grid): pressure and volume fraction live at cell centres, the
+// velocity component u_d at the faces normal to axis d.  Face fields are stored in the same
+// index space as the cells: u_d(i,j,k) is the velocity on the *low* d-face of cell (i,j,k),
+// so a rank's owned cells [0,n) own their low faces, and the high face of the last cell is
+// a ghost slot (filled by the neighbour, or the boundary face when the block touches the
+// global high edge).  The same halo exchange therefore serves cell and face fields.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace sdph {
+namespace fvm {
+
+  // Ghost layers: two for the second-order convection stencil, one more so that a particle
+  // slightly outside its rank's sub-domain still deposits on cells this rank stores.
+  constexpr int kGhost = 3;
+
+  enum class Bc { wall, inlet, outlet, periodic };
+
+  // Inlet patch on a box face: a rectangle in the face's tangential coordinates (the two other
+  // axes in increasing order; in 2-D only the first) with its own normal inflow velocity.
+  struct InletPatch {
+    double lo[2] = {0.0, 0.0};
+    double hi[2] = {0.0, 0.0};
+    double velocity = 0.0;    // superficial velocity into the domain [m/s]
+  };
+
+  struct FaceBc {
+    Bc type = Bc::wall;
+    double velocity = 0.0;    // inlet: superficial velocity into the domain [m/s]
+    double pressure = 0.0;    // outlet: static pressure [Pa]
+    std::vector<InletPatch> patches;
+  };
+
+  // Face index: 2*axis + side (0 = low, 1 = high): xlo xhi ylo yhi zlo zhi.
+  inline int face_id(int axis, int side)
+  {
+    return 2 * axis + side;
+  }
+
+  struct Block {
+    int dim = 3;                     // 2: x-y slice of unit depth (one cell in z, no ghosts)
+    int nglobal[3] = {1, 1, 1};      // cells of the whole grid
+    double origin[3] = {0, 0, 0};    // low corner of the whole grid
+    double h[3] = {1, 1, 1};         // cell size (h[2] = 1 m depth in 2-D)
+    int lo[3] = {0, 0, 0};           // global index of the first owned cell
+    int n[3] = {1, 1, 1};            // owned cells
+    bool periodic[3] = {false, false, false};
+
+    int g[3] = {0, 0, 0};
+    int stride[3] = {1, 1, 1};
+    std::size_t size = 0;
+
+    // Compute ghost widths, strides and storage size; call after filling the fields above.
+    void finalize()
+    {
+      for (int d = 0; d < 3; d++) g[d] = (d < dim) ? kGhost : 0;
+      stride[0] = 1;
+      stride[1] = n[0] + 2 * g[0];
+      stride[2] = stride[1] * (n[1] + 2 * g[1]);
+      size = static_cast<std::size_t>(stride[2]) * (n[2] + 2 * g[2]);
+    }
+    std::size_t idx(int i, int j, int k) const
+    {
+      return static_cast<std::size_t>((i + g[0]) + stride[1] * (j + g[1]) + stride[2] * (k + g[2]));
+    }
+    double cell_volume() const { return h[0] * h[1] * h[2]; }
+    bool at_low(int d) const { return lo[d] == 0; }
+    bool at_high(int d) const { return lo[d] + n[d] == nglobal[d]; }
+    // Owned face slots along axis d: [0, n] when this block holds the global high boundary
+    // face of a non-periodic axis, else [0, n).
+    int face_end(int d) const { return n[d] + ((at_high(d) && !periodic[d]) ? 1 : 0); }
+  };
+
+  // Halo exchange and global reductions; serial in unit tests, MPI in fix fvm/gas.
+  class Exchange {
+   public:
+    virtual ~Exchange() = default;
+    // Fill ghost slots from the neighbouring blocks (other ranks or the periodic image); ghosts
+    // beyond a non-periodic global edge are left to the boundary conditions.
+    virtual void fill_halo(const Block &b, double *field) = 0;
+    // Reverse: add the ghost slots into the owners they image, then zero the ghosts (used
+    // after depositing particle quantities).
+    virtual void add_halo(const Block &b, double *field) = 0;
+    virtual void sum(double *values, int count) = 0;
+    virtual double max(double value) = 0;
+    double sum(double value)
+    {
+      sum(&value, 1);
+      return value;
+    }
+  };
+
+  // Copy (add = false) or add (add = true) the slab [from, from+width) along axis d onto the
+  // slab [to, to+width), over the full stored extent of the other axes.
+  void copy_slab(const Block &b, double *f, int d, int from, int to, int width, bool add);
+  // Pack / unpack the slab [start, start+width) along axis d (full extent of the other axes).
+  std::size_t slab_size(const Block &b, int d, int width);
+  void pack_slab(const Block &b, const double *f, int d, int start, int width, double *buf);
+  void unpack_slab(const Block &b, double *f, int d, int start, int width, const double *buf,
+                   bool add);
+
+  // One block holding the whole grid; periodic axes wrap onto themselves.
+  class SerialExchange : public Exchange {
+   public:
+    void fill_halo(const Block &b, double *field) override;
+    void add_halo(const Block &b, double *field) override;
+    void sum(double *, int) override {}
+    double max(double value) override { return value; }
+  };
+
+}    // namespace fvm
+}    // namespace sdph

@@ -1,0 +1,584 @@
+#include "sdph_fvm_solver.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sdph {
+namespace fvm {
+
+  namespace {
+    // van Leer limiter (second order in smooth regions, TVD).
+    double van_leer(double r)
+    {
+      return (r + std::fabs(r)) / (1.0 + std::fabs(r));
+    }
+    // Face value by the TVD scheme from the upwind (U), downwind (D) and far-upwind (UU) values.
+    double tvd_face(double uu, double up, double dn)
+    {
+      const double den = dn - up;
+      if (std::fabs(den) < 1e-300) return up;
+      return up + 0.5 * van_leer((up - uu) / den) * den;
+    }
+  }    // namespace
+
+  GasSolver::GasSolver(const Block &block_in, const std::array<FaceBc, 6> &bc_in,
+                       const GasProperties &gas_in, const SolverSettings &settings_in,
+                       Exchange &exchange) :
+      block(block_in),
+      bc(bc_in), gas(gas_in), settings(settings_in), ex(exchange)
+  {
+    block.finalize();
+    const std::size_t n = block.size;
+    alpha.assign(n, 1.0);
+    alpha_old.assign(n, 1.0);
+    p.assign(n, 0.0);
+    pcorr.assign(n, 0.0);
+    owned_cells.assign(n, 0);
+    for (int d = 0; d < 3; d++) {
+      if (block.periodic[d]) {
+        bc[face_id(d, 0)].type = Bc::periodic;
+        bc[face_id(d, 1)].type = Bc::periodic;
+      }
+      alpha_face[d].assign(n, 1.0);
+      alpha_face_old[d].assign(n, 1.0);
+      u[d].assign(n, 0.0);
+      u_old[d].assign(n, 0.0);
+      drag_k[d].assign(n, 0.0);
+      drag_s[d].assign(n, 0.0);
+      dcoef[d].assign(n, 0.0);
+      solved[d].assign(n, 0);
+    }
+    for (int d = 0; d < block.dim; d++)
+      for (int s = 0; s < 2; s++)
+        if (bc[face_id(d, s)].type == Bc::outlet) has_outlet = true;
+    pc.ap.assign(n, 0.0);
+    pc.rhs.assign(n, 0.0);
+    for (auto &a : pc.an) a.assign(n, 0.0);
+    for (int d = 0; d < 3; d++) {
+      mom[d].ap.assign(n, 0.0);
+      mom[d].rhs.assign(n, 0.0);
+      for (auto &a : mom[d].an) a.assign(n, 0.0);
+    }
+    for (auto *v : {&kr, &kr0, &kp, &kv, &ks, &kt, &kz, &ky}) v->assign(n, 0.0);
+
+    const Block &b = block;
+    for (int k = 0; k < b.n[2]; k++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) owned_cells[b.idx(i, j, k)] = 1;
+    for (int d = 0; d < b.dim; d++) {
+      int hi[3] = {b.n[0], b.n[1], b.n[2]};
+      hi[d] = b.face_end(d);
+      for (int k = 0; k < hi[2]; k++)
+        for (int j = 0; j < hi[1]; j++)
+          for (int i = 0; i < hi[0]; i++) {
+            const int ijk[3] = {i, j, k};
+            solved[d][b.idx(i, j, k)] = face_active(d, b.lo[d] + ijk[d]) ? 1 : 0;
+          }
+    }
+  }
+
+  bool GasSolver::face_active(int d, int gf) const
+  {
+    if (block.periodic[d]) return true;
+    if (gf > 0 && gf < block.nglobal[d]) return true;
+    if (gf == 0) return bc[face_id(d, 0)].type == Bc::outlet;
+    if (gf == block.nglobal[d]) return bc[face_id(d, 1)].type == Bc::outlet;
+    return false;
+  }
+
+  double GasSolver::inlet_velocity(int axis, int side, const double t[2]) const
+  {
+    const FaceBc &f = bc[face_id(axis, side)];
+    const int ntan = block.dim - 1;
+    for (const auto &patch : f.patches) {
+      bool inside = true;
+      for (int a = 0; a < ntan; a++)
+        if (t[a] < patch.lo[a] || t[a] >= patch.hi[a]) inside = false;
+      if (inside) return patch.velocity;
+    }
+    return f.velocity;
+  }
+
+  // Ghost values beyond the non-periodic global edges, over the full stored extent of the
+  // other axes (corners follow from the order of the axes).
+  void GasSolver::fill_bc(std::vector<double> &f, Kind kind, int comp)
+  {
+    const Block &b = block;
+    for (int a = 0; a < b.dim; a++) {
+      if (b.periodic[a]) continue;
+      for (int side = 0; side < 2; side++) {
+        if (side == 0 && !b.at_low(a)) continue;
+        if (side == 1 && !b.at_high(a)) continue;
+        const FaceBc &fb = bc[face_id(a, side)];
+        const bool staggered = (kind == Kind::face_alpha || kind == Kind::velocity) && comp == a;
+        int lo[3], hi[3];
+        for (int e = 0; e < 3; e++) {
+          lo[e] = -b.g[e];
+          hi[e] = b.n[e] + b.g[e];
+        }
+        lo[a] = 0;
+        hi[a] = 1;
+        const int sa = b.stride[a];
+        for (int k = lo[2]; k < hi[2]; k++)
+          for (int j = lo[1]; j < hi[1]; j++)
+            for (int i = lo[0]; i < hi[0]; i++) {
+              int ijk[3] = {i, j, k};
+              if (!staggered) {
+                // mirror between cell slots: low ghost -1-m <- m, high ghost n+m <- n-1-m
+                double sgn = 1.0, c = 0.0;
+                if (kind == Kind::pressure || kind == Kind::pcorr) {
+                  if (fb.type == Bc::outlet) {
+                    sgn = -1.0;
+                    c = (kind == Kind::pressure) ? 2.0 * fb.pressure : 0.0;
+                  }
+                } else if (kind == Kind::velocity) {
+                  sgn = (fb.type == Bc::outlet) ? 1.0 : -1.0;
+                }
+                for (int m = 0; m < b.g[a]; m++) {
+                  ijk[a] = side == 0 ? m : b.n[a] - 1 - m;
+                  const std::size_t src = b.idx(ijk[0], ijk[1], ijk[2]);
+                  const std::size_t dst = side == 0 ? src - (2 * m + 1) * sa
+                                                    : src + (2 * m + 1) * sa;
+                  f[dst] = sgn * f[src] + c;
+                }
+              } else {
+                // boundary face slot (0 or n) and ghosts mirrored about it
+                ijk[a] = side == 0 ? 0 : b.n[a];
+                const std::size_t face = b.idx(ijk[0], ijk[1], ijk[2]);
+                if (kind == Kind::face_alpha) {
+                  if (fb.type != Bc::outlet) f[face] = 1.0;    // inlet velocity is superficial
+                } else if (fb.type == Bc::wall) {
+                  f[face] = 0.0;
+                } else if (fb.type == Bc::inlet) {
+                  const int t0 = a == 0 ? 1 : 0, t1 = a == 2 ? 1 : 2;
+                  const int it[3] = {i, j, k};
+                  const double tan[2] = {b.origin[t0] + (b.lo[t0] + it[t0] + 0.5) * b.h[t0],
+                                         b.origin[t1] + (b.lo[t1] + it[t1] + 0.5) * b.h[t1]};
+                  const double v = inlet_velocity(a, side, tan);
+                  f[face] = side == 0 ? v : -v;
+                }
+                for (int m = 1; m <= (side == 0 ? b.g[a] : b.g[a] - 1); m++) {
+                  const std::size_t out = side == 0 ? face - m * sa : face + m * sa;
+                  const std::size_t in = side == 0 ? face + m * sa : face - m * sa;
+                  if (kind == Kind::face_alpha)
+                    f[out] = f[in];
+                  else if (fb.type == Bc::wall)
+                    f[out] = -f[in];
+                  else
+                    f[out] = f[face];
+                }
+              }
+            }
+      }
+    }
+  }
+
+  void GasSolver::update_ghosts()
+  {
+    ex.fill_halo(block, alpha.data());
+    fill_bc(alpha, Kind::scalar, -1);
+    ex.fill_halo(block, alpha_old.data());
+    fill_bc(alpha_old, Kind::scalar, -1);
+    ex.fill_halo(block, p.data());
+    fill_bc(p, Kind::pressure, -1);
+    for (int d = 0; d < block.dim; d++) {
+      ex.fill_halo(block, alpha_face[d].data());
+      fill_bc(alpha_face[d], Kind::face_alpha, d);
+      ex.fill_halo(block, alpha_face_old[d].data());
+      fill_bc(alpha_face_old[d], Kind::face_alpha, d);
+      ex.fill_halo(block, u[d].data());
+      fill_bc(u[d], Kind::velocity, d);
+    }
+  }
+
+  double GasSolver::gas_mass() const
+  {
+    double m = 0.0;
+    const Block &b = block;
+    for (std::size_t c = 0; c < b.size; c++)
+      if (owned_cells[c]) m += alpha[c];
+    return ex.sum(m * gas.rho * b.cell_volume());
+  }
+
+  void GasSolver::boundary_flow(double &in, double &out) const
+  {
+    const Block &b = block;
+    double io[2] = {0.0, 0.0};
+    for (int a = 0; a < b.dim; a++) {
+      if (b.periodic[a]) continue;
+      const double area = b.cell_volume() / b.h[a];
+      for (int side = 0; side < 2; side++) {
+        if (side == 0 && !b.at_low(a)) continue;
+        if (side == 1 && !b.at_high(a)) continue;
+        int hi[3] = {b.n[0], b.n[1], b.n[2]};
+        hi[a] = 1;
+        for (int k = 0; k < hi[2]; k++)
+          for (int j = 0; j < hi[1]; j++)
+            for (int i = 0; i < hi[0]; i++) {
+              int ijk[3] = {i, j, k};
+              ijk[a] = side == 0 ? 0 : b.n[a];
+              const std::size_t f = b.idx(ijk[0], ijk[1], ijk[2]);
+              double inward = gas.rho * alpha_face[a][f] * u[a][f] * area;
+              if (side == 1) inward = -inward;
+              if (inward > 0)
+                io[0] += inward;
+              else
+                io[1] -= inward;
+            }
+      }
+    }
+    ex.sum(io, 2);
+    in = io[0];
+    out = io[1];
+  }
+
+  // Momentum of axis d (T1-3) on the staggered control volumes; returns the sum of |residual|
+  // of the current velocity and adds the magnitude of the terms to ref.
+  double GasSolver::assemble_momentum(int d, double dt, double &ref)
+  {
+    const Block &b = block;
+    const double V = b.cell_volume(), rho = gas.rho, mu = gas.mu;
+    const int sd = b.stride[d];
+    Stencil &m = mom[d];
+    const std::vector<double> &ud = u[d];
+    double res = 0.0;
+    const double relax = settings.relax_u;
+    for (std::size_t c = 0; c < b.size; c++) {
+      if (!solved[d][c]) continue;
+      // local index along each axis of this face slot
+      int ijk[3];
+      {
+        std::size_t r = c;
+        ijk[2] = static_cast<int>(r / b.stride[2]) - b.g[2];
+        r %= b.stride[2];
+        ijk[1] = static_cast<int>(r / b.stride[1]) - b.g[1];
+        ijk[0] = static_cast<int>(r % b.stride[1]) - b.g[0];
+      }
+      const std::size_t cw = c - sd;
+      double sum_an = 0.0, net = 0.0, diag_fold = 0.0, b_fixed = 0.0, deferred = 0.0;
+      for (int e = 0; e < b.dim; e++) {
+        const int se = b.stride[e];
+        const double A = V / b.h[e];
+        double F[2], Dc[2];
+        if (e == d) {
+          F[1] = rho * alpha[c] * 0.5 * (ud[c] + ud[c + sd]) * A;
+          F[0] = rho * alpha[cw] * 0.5 * (ud[cw] + ud[c]) * A;
+          Dc[1] = mu * alpha[c] * A / b.h[e];
+          Dc[0] = mu * alpha[cw] * A / b.h[e];
+        } else {
+          const std::vector<double> &ue = u[e];
+          const double ahi = 0.25 * (alpha[c] + alpha[cw] + alpha[c + se] + alpha[cw + se]);
+          const double alo = 0.25 * (alpha[c] + alpha[cw] + alpha[c - se] + alpha[cw - se]);
+          F[1] = rho * ahi * 0.5 * (ue[c + se] + ue[cw + se]) * A;
+          F[0] = rho * alo * 0.5 * (ue[c] + ue[cw]) * A;
+          Dc[1] = mu * ahi * A / b.h[e];
+          Dc[0] = mu * alo * A / b.h[e];
+        }
+        net += F[1] - F[0];
+        if (settings.second_order) {
+          const double up1 = F[1] > 0 ? ud[c] : ud[c + se];
+          const double hi1 = F[1] > 0 ? tvd_face(ud[c - se], ud[c], ud[c + se])
+                                      : tvd_face(ud[c + 2 * se], ud[c + se], ud[c]);
+          const double up0 = F[0] > 0 ? ud[c - se] : ud[c];
+          const double hi0 = F[0] > 0 ? tvd_face(ud[c - 2 * se], ud[c - se], ud[c])
+                                      : tvd_face(ud[c + se], ud[c], ud[c - se]);
+          deferred -= F[1] * (hi1 - up1) - F[0] * (hi0 - up0);
+        }
+        for (int s = 0; s < 2; s++) {
+          double a = Dc[s] + (s == 1 ? std::max(-F[1], 0.0) : std::max(F[0], 0.0));
+          sum_an += a;
+          const std::size_t nb = s == 1 ? c + se : c - se;
+          const int gl = b.lo[e] + ijk[e] + (s == 1 ? 1 : -1);    // global index of neighbour
+          if (!b.periodic[e]) {
+            if (e == d) {
+              if (gl == 0 || gl == b.nglobal[e]) {
+                if (!solved[d][nb]) {    // fixed boundary face (wall, inlet): known value
+                  b_fixed += a * ud[nb];
+                  a = 0.0;
+                }
+              } else if (gl < 0 || gl > b.nglobal[e]) {    // beyond an outlet face: zero gradient
+                diag_fold -= a;
+                a = 0.0;
+              }
+            } else if (gl < 0 || gl >= b.nglobal[e]) {
+              // tangential ghost beyond a face: no-slip wall / inlet mirror (-u), outlet (+u)
+              const Bc t = bc[face_id(e, gl < 0 ? 0 : 1)].type;
+              diag_fold += (t == Bc::outlet) ? -a : a;
+              a = 0.0;
+            }
+          }
+          m.an[2 * e + s][c] = a;
+        }
+      }
+      const double a0 = rho * alpha_face[d][c] * V / dt;
+      const double ap = sum_an + std::max(a0 + net, 0.0) + drag_k[d][c] + diag_fold;
+      const double bsrc = rho * alpha_face_old[d][c] * V * u_old[d][c] / dt +
+          alpha_face[d][c] * (p[cw] - p[c]) * V / b.h[d] +
+          alpha_face[d][c] * rho * gas.gravity[d] * V + drag_s[d][c] + deferred + b_fixed;
+      double nbsum = 0.0, nbabs = 0.0;
+      for (int e = 0; e < b.dim; e++) {
+        const int se = b.stride[e];
+        nbsum += m.an[2 * e][c] * ud[c - se] + m.an[2 * e + 1][c] * ud[c + se];
+        nbabs +=
+            std::fabs(m.an[2 * e][c] * ud[c - se]) + std::fabs(m.an[2 * e + 1][c] * ud[c + se]);
+      }
+      res += std::fabs(bsrc + nbsum - ap * ud[c]);
+      ref += std::fabs(ap * ud[c]) + std::fabs(bsrc) + nbabs;
+      m.ap[c] = ap / relax;
+      m.rhs[c] = bsrc + (1.0 - relax) / relax * ap * ud[c];
+      double an_sum = 0.0;
+      for (int e = 0; e < b.dim; e++) an_sum += m.an[2 * e][c] + m.an[2 * e + 1][c];
+      const double denom = std::max(m.ap[c] - an_sum, 1e-12 * m.ap[c]);
+      dcoef[d][c] = alpha_face[d][c] * (V / b.h[d]) / denom;    // SIMPLEC
+    }
+    return res;
+  }
+
+  void GasSolver::apply(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
+                        std::vector<double> &y)
+  {
+    const Block &b = block;
+    ex.fill_halo(b, x.data());
+    for (std::size_t c = 0; c < b.size; c++) {
+      if (!mask[c]) continue;
+      double v = s.ap[c] * x[c];
+      for (int e = 0; e < b.dim; e++) {
+        const int se = b.stride[e];
+        v -= s.an[2 * e][c] * x[c - se] + s.an[2 * e + 1][c] * x[c + se];
+      }
+      y[c] = v;
+    }
+  }
+
+  double GasSolver::dot(const std::vector<double> &a, const std::vector<double> &b,
+                        const std::vector<char> &mask)
+  {
+    double s = 0.0;
+    for (std::size_t c = 0; c < block.size; c++)
+      if (mask[c]) s += a[c] * b[c];
+    return ex.sum(s);
+  }
+
+  // Jacobi-preconditioned BiCGStab (van der Vorst 1992) for the momentum systems.
+  int GasSolver::bicgstab(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
+                          double rtol, int maxit)
+  {
+    const std::size_t n = block.size;
+    apply(s, mask, x, ky);
+    for (std::size_t c = 0; c < n; c++) {
+      kr[c] = mask[c] ? s.rhs[c] - ky[c] : 0.0;
+      kr0[c] = kr[c];
+      kp[c] = kv[c] = 0.0;
+    }
+    const double r0n = std::sqrt(dot(kr, kr, mask));
+    if (r0n == 0.0) return 0;
+    double rho_old = 1.0, alpha = 1.0, omega = 1.0;
+    int it = 0;
+    for (it = 1; it <= maxit; it++) {
+      const double rho_new = dot(kr0, kr, mask);
+      if (rho_new == 0.0) break;
+      const double beta = (rho_new / rho_old) * (alpha / omega);
+      for (std::size_t c = 0; c < n; c++)
+        if (mask[c]) kp[c] = kr[c] + beta * (kp[c] - omega * kv[c]);
+      for (std::size_t c = 0; c < n; c++) kz[c] = mask[c] ? kp[c] / s.ap[c] : 0.0;
+      apply(s, mask, kz, kv);
+      const double r0v = dot(kr0, kv, mask);
+      if (r0v == 0.0) break;
+      alpha = rho_new / r0v;
+      for (std::size_t c = 0; c < n; c++)
+        if (mask[c]) {
+          x[c] += alpha * kz[c];
+          ks[c] = kr[c] - alpha * kv[c];
+        }
+      if (std::sqrt(dot(ks, ks, mask)) <= rtol * r0n) {
+        for (std::size_t c = 0; c < n; c++)
+          if (mask[c]) kr[c] = ks[c];
+        break;
+      }
+      for (std::size_t c = 0; c < n; c++) kz[c] = mask[c] ? ks[c] / s.ap[c] : 0.0;
+      apply(s, mask, kz, kt);
+      const double tt = dot(kt, kt, mask);
+      omega = tt > 0 ? dot(kt, ks, mask) / tt : 0.0;
+      for (std::size_t c = 0; c < n; c++)
+        if (mask[c]) {
+          x[c] += omega * kz[c];
+          kr[c] = ks[c] - omega * kt[c];
+        }
+      if (std::sqrt(dot(kr, kr, mask)) <= rtol * r0n || omega == 0.0) break;
+      rho_old = rho_new;
+    }
+    return it;
+  }
+
+  // Preconditioned conjugate gradients for the (symmetric) pressure-correction equation.  A
+  // closed or fully periodic domain makes it singular: the right-hand side is projected onto
+  // the range and the mean of the solution removed.
+  int GasSolver::pcg(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
+                     double rtol, double atol, int maxit, bool singular)
+  {
+    const std::size_t n = block.size;
+    const Block &b = block;
+    double ncell = 0.0;
+    for (std::size_t c = 0; c < n; c++) ncell += mask[c];
+    ncell = ex.sum(ncell);
+    std::vector<double> rhs = s.rhs;
+    if (singular) {
+      double mean = 0.0;
+      for (std::size_t c = 0; c < n; c++)
+        if (mask[c]) mean += rhs[c];
+      mean = ex.sum(mean) / ncell;
+      for (std::size_t c = 0; c < n; c++)
+        if (mask[c]) rhs[c] -= mean;
+    }
+    std::fill(x.begin(), x.end(), 0.0);
+    for (std::size_t c = 0; c < n; c++) kr[c] = mask[c] ? rhs[c] : 0.0;
+    const double r0n = std::sqrt(dot(kr, kr, mask));
+    const double target = std::max(rtol * r0n, atol);
+    if (r0n <= target) return 0;
+    for (std::size_t c = 0; c < n; c++) {
+      kz[c] = mask[c] ? kr[c] / s.ap[c] : 0.0;
+      kp[c] = kz[c];
+    }
+    double rz = dot(kr, kz, mask);
+    int it = 0;
+    for (it = 1; it <= maxit; it++) {
+      apply(s, mask, kp, kv);
+      const double pv = dot(kp, kv, mask);
+      if (pv <= 0.0) break;
+      const double a = rz / pv;
+      for (std::size_t c = 0; c < n; c++)
+        if (mask[c]) {
+          x[c] += a * kp[c];
+          kr[c] -= a * kv[c];
+        }
+      if (std::sqrt(dot(kr, kr, mask)) <= target) break;
+      for (std::size_t c = 0; c < n; c++) kz[c] = mask[c] ? kr[c] / s.ap[c] : 0.0;
+      const double rz_new = dot(kr, kz, mask);
+      const double beta = rz_new / rz;
+      rz = rz_new;
+      for (std::size_t c = 0; c < n; c++)
+        if (mask[c]) kp[c] = kz[c] + beta * kp[c];
+    }
+    if (singular) {
+      double mean = 0.0;
+      for (std::size_t c = 0; c < n; c++)
+        if (mask[c]) mean += x[c];
+      mean = ex.sum(mean) / ncell;
+      for (std::size_t c = 0; c < n; c++)
+        if (mask[c]) x[c] -= mean;
+    }
+    (void) b;
+    return it;
+  }
+
+  // SIMPLEC pressure correction: solve for p', correct u and p.  Returns the continuity
+  // residual of the predicted velocity.
+  double GasSolver::pressure_correction(double dt, int &iterations)
+  {
+    const Block &b = block;
+    const double V = b.cell_volume(), rho = gas.rho;
+    for (int d = 0; d < b.dim; d++) ex.fill_halo(b, dcoef[d].data());
+    double imb_sum = 0.0, ref = 0.0;
+    for (std::size_t c = 0; c < b.size; c++) {
+      if (!owned_cells[c]) continue;
+      double m = rho * V * (alpha[c] - alpha_old[c]) / dt;
+      ref += std::fabs(m);
+      double diag = 0.0;
+      for (int e = 0; e < b.dim; e++) {
+        const int se = b.stride[e];
+        const double A = V / b.h[e];
+        const std::size_t flo = c, fhi = c + se;
+        const double Fhi = rho * alpha_face[e][fhi] * u[e][fhi] * A;
+        const double Flo = rho * alpha_face[e][flo] * u[e][flo] * A;
+        m += Fhi - Flo;
+        ref += 0.5 * (std::fabs(Fhi) + std::fabs(Flo));
+        for (int s = 0; s < 2; s++) {
+          const std::size_t f = s == 1 ? fhi : flo;
+          // a face whose velocity can change: solved here or on the neighbouring rank
+          int ijk_e;
+          {
+            std::size_t r = c;
+            int k = static_cast<int>(r / b.stride[2]) - b.g[2];
+            r %= b.stride[2];
+            int j = static_cast<int>(r / b.stride[1]) - b.g[1];
+            int i = static_cast<int>(r % b.stride[1]) - b.g[0];
+            const int ijk[3] = {i, j, k};
+            ijk_e = ijk[e];
+          }
+          const int gf = b.lo[e] + ijk_e + s;
+          double a = 0.0;
+          if (face_active(e, gf)) a = rho * alpha_face[e][f] * A * dcoef[e][f];
+          const int gc = b.lo[e] + ijk_e + (s == 1 ? 1 : -1);
+          if (!b.periodic[e] && (gc < 0 || gc >= b.nglobal[e])) {
+            diag += 2.0 * a;    // outlet: p' = 0 on the boundary face (ghost = -p')
+            a = 0.0;
+          } else {
+            diag += a;
+          }
+          pc.an[2 * e + s][c] = a;
+        }
+      }
+      pc.ap[c] = diag > 0 ? diag : 1.0;
+      pc.rhs[c] = -m;
+      imb_sum += std::fabs(m);
+    }
+    double sums[2] = {imb_sum, ref};
+    ex.sum(sums, 2);
+    const double inventory_rate = gas_mass() / dt;
+    const double residual = sums[0] / (sums[1] + 1e-12 * inventory_rate);
+    iterations += pcg(pc, owned_cells, pcorr, settings.pressure_rtol, 1e-15 * inventory_rate,
+                      settings.max_pressure_iterations, !has_outlet);
+    ex.fill_halo(b, pcorr.data());
+    fill_bc(pcorr, Kind::pcorr, -1);
+    for (int d = 0; d < b.dim; d++) {
+      const int sd = b.stride[d];
+      for (std::size_t c = 0; c < b.size; c++)
+        if (solved[d][c]) u[d][c] += dcoef[d][c] * (pcorr[c - sd] - pcorr[c]);
+    }
+    for (std::size_t c = 0; c < b.size; c++)
+      if (owned_cells[c]) p[c] += pcorr[c];
+    update_ghosts();
+    return residual;
+  }
+
+  StepReport GasSolver::step(double dt)
+  {
+    StepReport rep;
+    const Block &b = block;
+    for (int d = 0; d < b.dim; d++) u_old[d] = u[d];
+    update_ghosts();
+    rep.inventory_before = 0.0;
+    {
+      double m = 0.0;
+      for (std::size_t c = 0; c < b.size; c++)
+        if (owned_cells[c]) m += alpha_old[c];
+      rep.inventory_before = ex.sum(m * gas.rho * b.cell_volume());
+    }
+    for (int it = 1; it <= settings.max_iterations; it++) {
+      rep.iterations = it;
+      double res = 0.0, ref = 0.0;
+      for (int d = 0; d < b.dim; d++) res += assemble_momentum(d, dt, ref);
+      double rr[2] = {res, ref};
+      ex.sum(rr, 2);
+      rep.residual_u = rr[1] > 0 ? rr[0] / rr[1] : 0.0;
+      for (int d = 0; d < b.dim; d++)
+        bicgstab(mom[d], solved[d], u[d], settings.momentum_rtol, settings.max_momentum_iterations);
+      update_ghosts();
+      rep.residual_c = pressure_correction(dt, rep.pressure_iterations);
+      if (rep.residual_u < settings.tolerance && rep.residual_c < settings.tolerance) {
+        rep.converged = true;
+        break;
+      }
+    }
+    double in = 0.0, out = 0.0;
+    boundary_flow(in, out);
+    rep.mass_in = in * dt;
+    rep.mass_out = out * dt;
+    rep.inventory_after = gas_mass();
+    alpha_old = alpha;
+    for (int d = 0; d < b.dim; d++) alpha_face_old[d] = alpha_face[d];
+    return rep;
+  }
+
+}    // namespace fvm
+}    // namespace sdph

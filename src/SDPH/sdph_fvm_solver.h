@@ -1,0 +1,118 @@
+// Gas phase of SDPH-FVM on one grid block (PHYSICS.md section 4): continuity (T1-1) and
+// momentum (T1-3) of a laminar, isothermal, incompressible gas carrying the volume fraction
+// alpha_g of the particles; LAMMPS-free.
+//
+// Discretisation (documented in doc/fix_fvm_gas.rst):
+//  - MAC (staggered) grid, see sdph_fvm_grid.h; finite volumes in conservative form.
+//  - time: first-order implicit (backward Euler) in the gas step dt;
+//  - convection: implicit upwind plus a deferred correction to the van Leer TVD face value
+//    (second order where the flow is smooth), diffusion: central (second order), wall shear
+//    through a mirrored ghost (second order);
+//  - pressure-velocity coupling: SIMPLEC (van Doormaal & Raithby 1984) outer iterations until
+//    the momentum and continuity residuals are below `tolerance`; the momentum systems are
+//    solved by Jacobi-preconditioned BiCGStab, the pressure correction by preconditioned CG;
+//  - particle coupling enters as a per-face implicit coefficient drag_k [kg/s] and an
+//    explicit source drag_s [N] (the drag beta V (v_s - v_g) split as drag_s - drag_k v_g).
+#pragma once
+
+#include "sdph_fvm_grid.h"
+
+#include <array>
+#include <vector>
+
+namespace sdph {
+namespace fvm {
+
+  struct GasProperties {
+    double rho = 1.225;       // kg/m3 (paper Table 2)
+    double mu = 1.7895e-5;    // Pa s
+    double gravity[3] = {0.0, 0.0, 0.0};
+  };
+
+  struct SolverSettings {
+    double tolerance = 1e-5;         // SIMPLEC residuals (momentum and continuity)
+    int max_iterations = 200;        // SIMPLEC outer iterations per gas step
+    double relax_u = 0.9;            // momentum under-relaxation (SIMPLEC needs none on pressure)
+    double pressure_rtol = 1e-10;    // pressure-correction solve, relative residual
+    int max_pressure_iterations = 5000;
+    double momentum_rtol = 1e-4;    // momentum solves per outer iteration, relative residual
+    int max_momentum_iterations = 200;
+    bool second_order = true;    // TVD deferred correction (false: pure upwind)
+  };
+
+  struct StepReport {
+    int iterations = 0;             // SIMPLEC outer iterations
+    int pressure_iterations = 0;    // CG iterations summed over the outer iterations
+    double residual_u = 0.0;        // momentum residual at the last outer iteration
+    double residual_c = 0.0;        // continuity residual (before the last correction)
+    bool converged = false;
+    double mass_in = 0.0, mass_out = 0.0;                    // kg through the boundary in this step
+    double inventory_before = 0.0, inventory_after = 0.0;    // kg of gas in the grid
+  };
+
+  class GasSolver {
+   public:
+    GasSolver(const Block &block, const std::array<FaceBc, 6> &bc, const GasProperties &gas,
+              const SolverSettings &settings, Exchange &exchange);
+
+    // Advance one gas step.  Before calling, the caller sets alpha / alpha_face (from the
+    // particles) and drag_k / drag_s; alpha_old / alpha_face_old hold the previous step's.
+    // On return alpha_old = alpha.
+    StepReport step(double dt);
+
+    // Halo exchange plus boundary-condition ghosts of every field.
+    void update_ghosts();
+    // Fill only the boundary faces and boundary ghosts of u (after changing inlet velocities).
+    double gas_mass() const;    // global, kg (per metre of depth in 2-D)
+    // Net mass flow rate into the domain through the boundary, kg/s, from the current fields.
+    void boundary_flow(double &in, double &out) const;
+    // Inlet velocity (into the domain) of the boundary face at the given tangential coordinates.
+    double inlet_velocity(int axis, int side, const double tangential[2]) const;
+    // Whether face slot (i,j,k) of axis d holds an unknown of this block (interior face,
+    // periodic face, or outlet boundary face); wall and inlet faces are fixed.
+    bool face_solved(int d, int i, int j, int k) const { return solved[d][block.idx(i, j, k)]; }
+    // Whether the face with global index gf along axis d carries a velocity that moves with
+    // the gas (every face but wall and inlet boundary faces); used by the coupling kernels.
+    bool face_active(int d, int gf) const;
+
+    Block block;
+    std::array<FaceBc, 6> bc;
+    GasProperties gas;
+    SolverSettings settings;
+    Exchange &ex;
+
+    std::vector<double> alpha, alpha_old, p;
+    std::array<std::vector<double>, 3> alpha_face, alpha_face_old, u, u_old, drag_k, drag_s;
+
+   private:
+    struct Stencil {
+      std::vector<double> ap;
+      std::array<std::vector<double>, 6> an;    // 2e: low neighbour along e, 2e+1: high
+      std::vector<double> rhs;
+    };
+    std::array<std::vector<char>, 3> solved;
+    std::vector<char> owned_cells;
+    std::array<Stencil, 3> mom;
+    std::array<std::vector<double>, 3> dcoef;
+    Stencil pc;
+    std::vector<double> pcorr;
+    bool has_outlet = false;
+    // work vectors of the Krylov solvers
+    std::vector<double> kr, kr0, kp, kv, ks, kt, kz, ky;
+
+    enum class Kind { scalar, pressure, pcorr, face_alpha, velocity };
+    void fill_bc(std::vector<double> &f, Kind kind, int comp);
+    double assemble_momentum(int d, double dt, double &ref);
+    void apply(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
+               std::vector<double> &y);
+    int bicgstab(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
+                 double rtol, int maxit);
+    int pcg(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x, double rtol,
+            double atol, int maxit, bool singular);
+    double dot(const std::vector<double> &a, const std::vector<double> &b,
+               const std::vector<char> &mask);
+    double pressure_correction(double dt, int &iterations);
+  };
+
+}    // namespace fvm
+}    // namespace sdph

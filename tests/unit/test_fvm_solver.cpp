@@ -1,0 +1,184 @@
+// The LAMMPS-free gas solver against analytic solutions and conservation laws.
+#include "sdph_drag.h"
+#include "sdph_fvm_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sdph::fvm;
+
+namespace {
+
+// 2-D channel of height H between no-slip walls (y), periodic in x, driven by a body force
+// g along x: plane Poiseuille u(y) = rho g y (H - y) / (2 mu).
+struct Channel {
+  Block b;
+  std::array<FaceBc, 6> bc;
+  GasProperties gas;
+  SolverSettings set;
+  SerialExchange ex;
+  Channel(int ny, double H)
+  {
+    b.dim = 2;
+    b.nglobal[0] = b.n[0] = 4;
+    b.nglobal[1] = b.n[1] = ny;
+    b.h[0] = 0.25 * H;
+    b.h[1] = H / ny;
+    b.periodic[0] = true;
+    gas.rho = 1.0;
+    gas.mu = 0.1;
+    gas.gravity[0] = 0.8;    // u_max = rho g H^2 / (8 mu) = 1 for H = 1
+    set.tolerance = 1e-9;    // round-off floor of the residual is ~2e-10 on 32 cells
+    set.momentum_rtol = 1e-12;
+    set.max_iterations = 400;
+  }
+};
+
+double poiseuille(double y, const Channel &c, double H)
+{
+  return c.gas.rho * c.gas.gravity[0] * y * (H - y) / (2.0 * c.gas.mu);
+}
+
+// Max-norm error of the steady profile on ny cells, and the flow rate and centre velocity.
+double poiseuille_error(int ny, double *flow = nullptr, double *centre = nullptr)
+{
+  const double H = 1.0;
+  Channel ch(ny, H);
+  GasSolver s(ch.b, ch.bc, ch.gas, ch.set, ch.ex);
+  const StepReport r = s.step(1e6);    // backward Euler with a huge step: the steady state
+  EXPECT_TRUE(r.converged) << "ny " << ny << " res_u " << r.residual_u;
+  double err = 0.0, q = 0.0;
+  for (int j = 0; j < ny; j++) {
+    const double y = (j + 0.5) * s.block.h[1];
+    const double uj = s.u[0][s.block.idx(1, j, 0)];
+    err = std::max(err, std::fabs(uj - poiseuille(y, ch, H)));
+    q += uj * s.block.h[1];
+    if (centre && 2 * j + 1 == ny) *centre = uj;
+  }
+  if (flow) *flow = q;
+  return err;
+}
+
+}    // namespace
+
+TEST(FvmSolver, PlanePoiseuilleProfileAndFlowRateWithinOnePercent)
+{
+  double q = 0.0, centre = 0.0;
+  poiseuille_error(21, &q, &centre);
+  const double rho = 1.0, g = 0.8, mu = 0.1, H = 1.0;
+  const double q_exact = rho * g * H * H * H / (12.0 * mu), umax = rho * g * H * H / (8.0 * mu);
+  EXPECT_NEAR(centre / umax, 1.0, 0.01);
+  EXPECT_NEAR(q / q_exact, 1.0, 0.01);
+}
+
+TEST(FvmSolver, PlanePoiseuilleObservedOrderAtLeast1p8)
+{
+  const double e8 = poiseuille_error(8), e16 = poiseuille_error(16), e32 = poiseuille_error(32);
+  const double order1 = std::log(e8 / e16) / std::log(2.0);
+  const double order2 = std::log(e16 / e32) / std::log(2.0);
+  std::printf("[ poiseuille ] max error 8/16/32 cells: %.3e %.3e %.3e, order %.3f %.3f\n", e8, e16,
+              e32, order1, order2);
+  EXPECT_GE(order1, 1.8);
+  EXPECT_GE(order2, 1.8);
+}
+
+// Inlet patches on xlo, pressure outlet on xhi, walls in y, and a gas fraction that changes in
+// time (particles passing): gas in - out = change of the gas inventory, every step.
+TEST(FvmSolver, MassBalancePerStepWithMovingVoidage)
+{
+  Block b;
+  b.dim = 2;
+  b.nglobal[0] = b.n[0] = 24;
+  b.nglobal[1] = b.n[1] = 12;
+  b.h[0] = b.h[1] = 0.01;
+  b.finalize();
+  std::array<FaceBc, 6> bc;
+  bc[face_id(0, 0)].type = Bc::inlet;
+  bc[face_id(0, 0)].velocity = 0.1;
+  InletPatch jet;
+  jet.lo[0] = 0.04;
+  jet.hi[0] = 0.07;
+  jet.velocity = 1.0;
+  bc[face_id(0, 0)].patches.push_back(jet);
+  bc[face_id(0, 1)].type = Bc::outlet;
+  GasProperties gas;
+  gas.gravity[1] = -9.81;
+  SolverSettings set;
+  SerialExchange ex;
+  GasSolver s(b, bc, gas, set, ex);
+  const double dt = 5e-4;
+  for (int n = 0; n < 20; n++) {
+    const double t = n * dt;
+    for (int j = 0; j < b.n[1]; j++)
+      for (int i = 0; i < b.n[0]; i++) {
+        const double x = (i + 0.5) * b.h[0], y = (j + 0.5) * b.h[1];
+        s.alpha[b.idx(i, j, 0)] =
+            1.0 - 0.4 * std::exp(-(std::pow(x - 0.05 - 20 * t, 2) + std::pow(y - 0.06, 2)) / 4e-4);
+      }
+    for (int d = 0; d < 2; d++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const int o[2] = {d == 0, d == 1};
+          s.alpha_face[d][b.idx(i, j, 0)] = 0.5 *
+              (s.alpha[b.idx(i, j, 0)] +
+               s.alpha[b.idx(std::max(i - o[0], 0), std::max(j - o[1], 0), 0)]);
+        }
+    if (n == 0) {
+      s.alpha_old = s.alpha;
+      for (int d = 0; d < 2; d++) s.alpha_face_old[d] = s.alpha_face[d];
+    }
+    const StepReport r = s.step(dt);
+    const double err = (r.mass_in - r.mass_out) - (r.inventory_after - r.inventory_before);
+    EXPECT_LT(std::fabs(err), 1e-8 * r.inventory_after) << "step " << n;
+    EXPECT_TRUE(r.converged) << "step " << n;
+    EXPECT_GT(r.mass_in, 0.0);
+  }
+}
+
+// A packed bed fixed in space (alpha_s = 0.55, paper case A grains) with Gidaspow drag:
+// the steady pressure drop per length equals Ergun's at three velocities below U_mf.
+TEST(FvmSolver, FixedPackedBedPressureDropMatchesErgun)
+{
+  const double d = 285e-6, alpha_s = 0.55, alpha_g = 1.0 - alpha_s;
+  sdph::GasTransport tr;
+  for (double U : {0.02, 0.06, 0.12}) {
+    Block b;
+    b.dim = 2;
+    b.nglobal[0] = b.n[0] = 4;
+    b.nglobal[1] = b.n[1] = 20;
+    b.h[0] = b.h[1] = 0.01;
+    b.periodic[0] = true;
+    b.finalize();
+    std::array<FaceBc, 6> bc;
+    bc[face_id(1, 0)].type = Bc::inlet;
+    bc[face_id(1, 0)].velocity = U;
+    bc[face_id(1, 1)].type = Bc::outlet;
+    GasProperties gas;
+    SolverSettings set;
+    set.tolerance = 1e-9;
+    SerialExchange ex;
+    GasSolver s(b, bc, gas, set, ex);
+    std::fill(s.alpha.begin(), s.alpha.end(), alpha_g);
+    s.alpha_old = s.alpha;
+    for (int dd = 0; dd < 2; dd++) {
+      std::fill(s.alpha_face[dd].begin(), s.alpha_face[dd].end(), alpha_g);
+      s.alpha_face_old[dd] = s.alpha_face[dd];
+    }
+    const double V = b.cell_volume();
+    for (int n = 0; n < 30; n++) {    // Picard on beta(|v_g|)
+      for (int dd = 0; dd < 2; dd++)
+        for (std::size_t c = 0; c < b.size; c++)
+          s.drag_k[dd][c] = sdph::beta_gidaspow(alpha_s, d, s.u[dd][c], tr) * V;
+      s.step(1e-2);
+    }
+    const int j1 = 5, j2 = 15;
+    const double dpdl =
+        (s.p[s.block.idx(1, j1, 0)] - s.p[s.block.idx(1, j2, 0)]) / ((j2 - j1) * b.h[1]);
+    const double ergun = 150.0 * alpha_s * alpha_s * gas.mu * U / (std::pow(alpha_g, 3) * d * d) +
+        1.75 * gas.rho * alpha_s * U * U / (std::pow(alpha_g, 3) * d);
+    std::printf("[ ergun ] U %.3f m/s: dp/L %.1f Pa/m, Ergun %.1f Pa/m, ratio %.5f\n", U, dpdl,
+                ergun, dpdl / ergun);
+    EXPECT_NEAR(dpdl / ergun, 1.0, 0.02) << "U " << U;
+  }
+}
