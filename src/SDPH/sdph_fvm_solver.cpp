@@ -522,10 +522,24 @@ namespace fvm {
       pc.rhs[c] = -m;
       imb_sum += std::fabs(m);
     }
-    double sums[2] = {imb_sum, ref};
-    ex.sum(sums, 2);
+    double sums[3] = {imb_sum, ref, 0.0};
+    for (std::size_t c = 0; c < b.size; c++)
+      if (owned_cells[c]) sums[2] += pc.rhs[c];
+    ex.sum(sums, 3);
+    if (!has_outlet) {
+      // closed or periodic: the mean imbalance is the round-off of sum(alpha - alpha_old),
+      // which no velocity can remove; measure the residual without it
+      double ncell = 0.0;
+      for (std::size_t c = 0; c < b.size; c++) ncell += owned_cells[c];
+      const double mean = sums[2] / ex.sum(ncell);
+      double sdev = 0.0;
+      for (std::size_t c = 0; c < b.size; c++)
+        if (owned_cells[c]) sdev += std::fabs(pc.rhs[c] - mean);
+      sums[0] = ex.sum(sdev);
+    }
     const double inventory_rate = gas_mass() / dt;
-    const double residual = sums[0] / (sums[1] + 1e-12 * inventory_rate);
+    // reference: the mass fluxes, or 1e-8 of the gas inventory per step for a gas at rest
+    const double residual = sums[0] / (sums[1] + 1e-8 * inventory_rate);
     iterations += pcg(pc, owned_cells, pcorr, settings.pressure_rtol, 1e-15 * inventory_rate,
                       settings.max_pressure_iterations, !has_outlet);
     ex.fill_halo(b, pcorr.data());

@@ -1,0 +1,1113 @@
+/* ----------------------------------------------------------------------
+   SDPH package for LAMMPS: fix fvm/gas (doc/fix_fvm_gas.rst).
+   The grid is split over the ranks like the atoms: every rank owns the cells whose centres
+   lie in its sub-domain plus kGhost ghost layers, exchanged with the six brick neighbours
+   (comm->procneigh).  The physics lives in the LAMMPS-free sdph_fvm_*.cpp and sdph_drag.cpp.
+------------------------------------------------------------------------- */
+
+#include "fix_fvm_gas.h"
+
+#include "atom.h"
+#include "atom_vec_sdph.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "input.h"
+#include "math_const.h"
+#include "memory.h"
+#include "pair.h"
+#include "update.h"
+#include "variable.h"
+
+#include "sdph_drag.h"
+#include "sdph_fvm_coupling.h"
+#include "sdph_fvm_solver.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using MathConst::MY_PI;
+using sdph::fvm::Bc;
+using sdph::fvm::Block;
+
+namespace {
+
+constexpr int kVectorSize = 17;
+const char *face_names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
+
+// Halo exchange with the brick neighbours of LAMMPS's processor grid.
+class MpiExchange : public sdph::fvm::Exchange {
+ public:
+  MpiExchange(MPI_Comm world, const int procneigh[3][2], const int procgrid[3]) : world_(world)
+  {
+    for (int d = 0; d < 3; d++) {
+      nb_[d][0] = procneigh[d][0];
+      nb_[d][1] = procneigh[d][1];
+      grid_[d] = procgrid[d];
+    }
+  }
+  void fill_halo(const Block &b, double *f) override
+  {
+    for (int d = 0; d < b.dim; d++) {
+      const int n = b.n[d], g = b.g[d];
+      if (grid_[d] == 1) {
+        if (b.periodic[d]) {
+          sdph::fvm::copy_slab(b, f, d, n - g, -g, g, false);
+          sdph::fvm::copy_slab(b, f, d, 0, n, g, false);
+        }
+        continue;
+      }
+      int lo, hi;
+      partners(b, d, lo, hi);
+      exchange(b, f, d, 0, lo, n, hi, false);    // my low slab -> low neighbour's high ghosts
+      exchange(b, f, d, n - g, hi, -g, lo, false);
+    }
+  }
+  void add_halo(const Block &b, double *f) override
+  {
+    for (int d = b.dim - 1; d >= 0; d--) {
+      const int n = b.n[d], g = b.g[d];
+      std::vector<double> zero(sdph::fvm::slab_size(b, d, g), 0.0);
+      if (grid_[d] == 1) {
+        if (b.periodic[d]) {
+          sdph::fvm::copy_slab(b, f, d, -g, n - g, g, true);
+          sdph::fvm::copy_slab(b, f, d, n, 0, g, true);
+          sdph::fvm::unpack_slab(b, f, d, -g, g, zero.data(), false);
+          sdph::fvm::unpack_slab(b, f, d, n, g, zero.data(), false);
+        }
+        continue;
+      }
+      int lo, hi;
+      partners(b, d, lo, hi);
+      exchange(b, f, d, -g, lo, n - g, hi, true);    // my low ghosts -> low neighbour's owners
+      exchange(b, f, d, n, hi, 0, lo, true);
+      if (lo != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f, d, -g, g, zero.data(), false);
+      if (hi != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f, d, n, g, zero.data(), false);
+    }
+  }
+  void sum(double *v, int count) override
+  {
+    std::vector<double> tmp(v, v + count);
+    MPI_Allreduce(tmp.data(), v, count, MPI_DOUBLE, MPI_SUM, world_);
+  }
+  double max(double v) override
+  {
+    double r;
+    MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, world_);
+    return r;
+  }
+
+ private:
+  MPI_Comm world_;
+  int nb_[3][2], grid_[3];
+  std::vector<double> sbuf_, rbuf_;
+  void partners(const Block &b, int d, int &lo, int &hi) const
+  {
+    lo = (b.at_low(d) && !b.periodic[d]) ? MPI_PROC_NULL : nb_[d][0];
+    hi = (b.at_high(d) && !b.periodic[d]) ? MPI_PROC_NULL : nb_[d][1];
+  }
+  // send slab [from, from+g) to `dest`, receive a slab from `src` into [to, to+g)
+  void exchange(const Block &b, double *f, int d, int from, int dest, int to, int src, bool add)
+  {
+    const std::size_t n = sdph::fvm::slab_size(b, d, b.g[d]);
+    sbuf_.resize(n);
+    rbuf_.resize(n);
+    if (dest != MPI_PROC_NULL) sdph::fvm::pack_slab(b, f, d, from, b.g[d], sbuf_.data());
+    MPI_Sendrecv(sbuf_.data(), static_cast<int>(n), MPI_DOUBLE, dest, 7301, rbuf_.data(),
+                 static_cast<int>(n), MPI_DOUBLE, src, 7301, world_, MPI_STATUS_IGNORE);
+    if (src != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f, d, to, b.g[d], rbuf_.data(), add);
+  }
+};
+
+struct ParticleCoupling {
+  int i;
+  sdph::fvm::Stencil3 cell, face[3];
+  double vs;          // solids volume (per unit depth in 2-D)
+  double k;           // drag coefficient after partial elimination [kg/s]
+  double beta;        // beta_gs at the particle [kg/m3/s]
+  double vstar[3];    // velocity predicted without drag
+};
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), mode(Mode::sdph), nevery(1), by_size(false), kernel(1.0), alpha_min(0.25),
+    two_way(true), rho_s_keyword(-1.0), dp_lo(0), dp_hi(0), dp_set(false), vtk_every(0),
+    rho_g(1.225), mu_g(1.7895e-5), tolerance(1e-5), max_iterations(200), relax(0.9),
+    have_state(false), last_gas_step(-1), mass_in_total(0), mass_out_total(0), last_imbalance(0),
+    last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
+    stored(nullptr), last_force_step(-1)
+{
+  const std::string cmd = "fix fvm/gas";
+  restart_global = 1;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = kVectorSize;
+  global_freq = 1;
+  extscalar = 0;
+  extvector = 0;
+  for (int d = 0; d < 3; d++) {
+    ncells[d] = 0;
+    cell_size[d] = 0.0;
+    gravity[d] = 0.0;
+    coupling_force[d] = 0.0;
+  }
+  const int dim = domain->dimension;
+  for (int f = 0; f < 6; f++) {
+    bc_type[f] = static_cast<int>(Bc::wall);
+    bc_pressure[f] = 0.0;
+    if (domain->periodicity[f / 2]) bc_type[f] = static_cast<int>(Bc::periodic);
+  }
+
+  if (auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec)) {
+    (void) avec;
+    mode = Mode::sdph;
+  } else if (atom->radius_flag && atom->rmass_flag) {
+    mode = Mode::dem;
+  } else {
+    error->all(FLERR,
+               cmd +
+                   ": the group must be atom_style sdph or sphere (needs rmass and "
+                   "dmean, or rmass and radius)");
+  }
+
+  auto parse_velocity = [&](const char *s) {
+    VelocitySpec v;
+    if (utils::strmatch(s, "^v_"))
+      v.variable = s + 2;
+    else
+      v.value = utils::numeric(FLERR, s, false, lmp);
+    return v;
+  };
+  auto face_index = [&](const char *s) {
+    for (int f = 0; f < 6; f++)
+      if (strcmp(s, face_names[f]) == 0) {
+        if (f / 2 >= dim) error->all(FLERR, cmd + ": face {} does not exist in 2-D", s);
+        return f;
+      }
+    error->all(FLERR, cmd + ": unknown face {} (xlo xhi ylo yhi zlo zhi)", s);
+    return -1;
+  };
+  auto need = [&](int iarg, int count, const char *kw) {
+    if (iarg + count >= narg) error->all(FLERR, cmd + ": keyword {} needs {} value(s)", kw, count);
+  };
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string kw = arg[iarg];
+    if (kw == "cells") {
+      need(iarg, dim, "cells");
+      for (int d = 0; d < dim; d++)
+        ncells[d] = utils::inumeric(FLERR, arg[iarg + 1 + d], false, lmp);
+      for (int d = 0; d < dim; d++)
+        if (ncells[d] < 1) error->all(FLERR, cmd + ": cells must be >= 1");
+      by_size = false;
+      iarg += 1 + dim;
+    } else if (kw == "size") {
+      need(iarg, dim, "size");
+      for (int d = 0; d < dim; d++)
+        cell_size[d] = utils::numeric(FLERR, arg[iarg + 1 + d], false, lmp);
+      for (int d = 0; d < dim; d++)
+        if (cell_size[d] <= 0.0) error->all(FLERR, cmd + ": size must be > 0");
+      by_size = true;
+      iarg += 1 + dim;
+    } else if (kw == "every") {
+      need(iarg, 1, "every");
+      nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (nevery < 1) error->all(FLERR, cmd + ": every must be >= 1");
+      iarg += 2;
+    } else if (kw == "rho_g") {
+      need(iarg, 1, "rho_g");
+      rho_g = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rho_g <= 0.0) error->all(FLERR, cmd + ": rho_g must be > 0");
+      iarg += 2;
+    } else if (kw == "mu_g") {
+      need(iarg, 1, "mu_g");
+      mu_g = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (mu_g <= 0.0) error->all(FLERR, cmd + ": mu_g must be > 0");
+      iarg += 2;
+    } else if (kw == "rho_s") {
+      need(iarg, 1, "rho_s");
+      rho_s_keyword = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (rho_s_keyword <= 0.0) error->all(FLERR, cmd + ": rho_s must be > 0");
+      iarg += 2;
+    } else if (kw == "gravity") {
+      need(iarg, 3, "gravity");
+      for (int d = 0; d < 3; d++) gravity[d] = utils::numeric(FLERR, arg[iarg + 1 + d], false, lmp);
+      iarg += 4;
+    } else if (kw == "tol") {
+      need(iarg, 1, "tol");
+      tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (tolerance <= 0.0) error->all(FLERR, cmd + ": tol must be > 0");
+      iarg += 2;
+    } else if (kw == "iterations") {
+      need(iarg, 1, "iterations");
+      max_iterations = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      if (max_iterations < 1) error->all(FLERR, cmd + ": iterations must be >= 1");
+      iarg += 2;
+    } else if (kw == "relax") {
+      need(iarg, 1, "relax");
+      relax = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (relax <= 0.0 || relax > 1.0) error->all(FLERR, cmd + ": relax must be in (0,1]");
+      iarg += 2;
+    } else if (kw == "kernel") {
+      need(iarg, 1, "kernel");
+      kernel = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (kernel < 0.5 || kernel > 1.0) error->all(FLERR, cmd + ": kernel must be in [0.5,1]");
+      iarg += 2;
+    } else if (kw == "alpha_min") {
+      need(iarg, 1, "alpha_min");
+      alpha_min = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (alpha_min <= 0.0 || alpha_min >= 1.0)
+        error->all(FLERR, cmd + ": alpha_min must be in (0,1)");
+      iarg += 2;
+    } else if (kw == "coupling") {
+      need(iarg, 1, "coupling");
+      const std::string c = arg[iarg + 1];
+      if (c == "two")
+        two_way = true;
+      else if (c == "one")
+        two_way = false;
+      else
+        error->all(FLERR, cmd + ": coupling must be two or one");
+      iarg += 2;
+    } else if (kw == "dp") {
+      need(iarg, 2, "dp");
+      dp_lo = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      dp_hi = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (dp_hi <= dp_lo) error->all(FLERR, cmd + ": dp needs lo < hi");
+      dp_set = true;
+      iarg += 3;
+    } else if (kw == "vtk") {
+      need(iarg, 2, "vtk");
+      vtk_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+      vtk_prefix = arg[iarg + 2];
+      if (vtk_every < 1) error->all(FLERR, cmd + ": vtk interval must be >= 1");
+      iarg += 3;
+    } else if (kw == "bc") {
+      need(iarg, 2, "bc");
+      const int f = face_index(arg[iarg + 1]);
+      if (domain->periodicity[f / 2])
+        error->all(FLERR, cmd + ": bc on {}: the box is periodic along this axis", face_names[f]);
+      const std::string type = arg[iarg + 2];
+      if (type == "wall") {
+        bc_type[f] = static_cast<int>(Bc::wall);
+        iarg += 3;
+      } else if (type == "inlet") {
+        need(iarg, 3, "bc inlet");
+        bc_type[f] = static_cast<int>(Bc::inlet);
+        bc_velocity[f] = parse_velocity(arg[iarg + 3]);
+        iarg += 4;
+      } else if (type == "outlet") {
+        need(iarg, 3, "bc outlet");
+        bc_type[f] = static_cast<int>(Bc::outlet);
+        bc_pressure[f] = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+        iarg += 4;
+      } else {
+        error->all(FLERR, cmd + ": bc type {} unknown (wall, inlet, outlet)", type);
+      }
+    } else if (kw == "patch") {
+      const int ntan = dim - 1;
+      need(iarg, 2 + 2 * ntan, "patch");
+      PatchSpec p;
+      p.face = face_index(arg[iarg + 1]);
+      for (int t = 0; t < ntan; t++) {
+        p.lo[t] = utils::numeric(FLERR, arg[iarg + 2 + 2 * t], false, lmp);
+        p.hi[t] = utils::numeric(FLERR, arg[iarg + 3 + 2 * t], false, lmp);
+      }
+      if (ntan == 1) p.lo[1] = p.hi[1] = 0.0;
+      p.velocity = parse_velocity(arg[iarg + 2 + 2 * ntan]);
+      patches.push_back(p);
+      iarg += 3 + 2 * ntan;
+    } else {
+      error->all(FLERR, cmd + ": unknown keyword {}", kw);
+    }
+  }
+
+  // the grid must cover the box exactly
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  for (int d = 0; d < dim; d++) {
+    if (by_size) {
+      const double count = prd[d] / cell_size[d];
+      ncells[d] = static_cast<int>(std::lround(count));
+      if (ncells[d] < 1 || std::fabs(count - ncells[d]) > 1e-6 * count)
+        error->all(FLERR,
+                   cmd +
+                       ": size {} does not divide the box length {} along {} (the grid must "
+                       "cover the box)",
+                   cell_size[d], prd[d], "xyz"[d]);
+    }
+    if (ncells[d] < 1) error->all(FLERR, cmd + ": give the grid with cells or size");
+  }
+  for (const auto &p : patches) {
+    if (bc_type[p.face] != static_cast<int>(Bc::inlet))
+      error->all(FLERR, cmd + ": patch on {} needs bc {} inlet", face_names[p.face],
+                 face_names[p.face]);
+    const int a = p.face / 2;
+    int t[2] = {a == 0 ? 1 : 0, a == 2 ? 1 : 2};
+    for (int k = 0; k < dim - 1; k++) {
+      const double lo = domain->boxlo[t[k]], hi = domain->boxhi[t[k]];
+      const double eps = 1e-9 * (hi - lo);
+      if (p.lo[k] >= p.hi[k] || p.lo[k] < lo - eps || p.hi[k] > hi + eps)
+        error->all(FLERR, cmd + ": patch on {} extends outside the face ({} in [{},{}])",
+                   face_names[p.face], "xyz"[t[k]], lo, hi);
+    }
+  }
+  if (comm->style != 0) error->all(FLERR, cmd + ": needs comm_style brick");
+  create_grid();
+
+  restart_peratom = 1;
+  FixFVMGas::grow_arrays(atom->nmax);
+  atom->add_callback(Atom::GROW);
+  atom->add_callback(Atom::RESTART);
+  for (int i = 0; i < atom->nlocal; i++)
+    for (int k = 0; k < kStored; k++) stored[i][k] = 0.0;
+}
+
+FixFVMGas::~FixFVMGas()
+{
+  atom->delete_callback(id, Atom::GROW);
+  atom->delete_callback(id, Atom::RESTART);
+  memory->destroy(stored);
+}
+
+void FixFVMGas::grow_arrays(int nmax)
+{
+  memory->grow(stored, nmax, kStored, "fvm/gas:stored");
+}
+
+void FixFVMGas::copy_arrays(int i, int j, int)
+{
+  for (int k = 0; k < kStored; k++) stored[j][k] = stored[i][k];
+}
+
+int FixFVMGas::pack_exchange(int i, double *buf)
+{
+  for (int k = 0; k < kStored; k++) buf[k] = stored[i][k];
+  return kStored;
+}
+
+int FixFVMGas::unpack_exchange(int nlocal, double *buf)
+{
+  for (int k = 0; k < kStored; k++) stored[nlocal][k] = buf[k];
+  return kStored;
+}
+
+int FixFVMGas::pack_restart(int i, double *buf)
+{
+  buf[0] = kStored + 1;
+  for (int k = 0; k < kStored; k++) buf[k + 1] = stored[i][k];
+  return kStored + 1;
+}
+
+void FixFVMGas::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  m++;
+  for (int k = 0; k < kStored; k++) stored[nlocal][k] = extra[nlocal][m++];
+}
+
+int FixFVMGas::size_restart(int)
+{
+  return kStored + 1;
+}
+
+int FixFVMGas::maxsize_restart()
+{
+  return kStored + 1;
+}
+
+int FixFVMGas::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixFVMGas::create_grid()
+{
+  Block b;
+  b.dim = domain->dimension;
+  const double *split[3] = {comm->xsplit, comm->ysplit, comm->zsplit};
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
+  for (int d = 0; d < 3; d++) {
+    if (d < b.dim) {
+      b.nglobal[d] = ncells[d];
+      b.origin[d] = domain->boxlo[d];
+      b.h[d] = prd[d] / ncells[d];
+      b.periodic[d] = domain->periodicity[d] != 0;
+      const int me = comm->myloc[d];
+      const int lo = static_cast<int>(std::ceil(split[d][me] * ncells[d] - 0.5));
+      const int hi = (me + 1 == comm->procgrid[d])
+          ? ncells[d]
+          : static_cast<int>(std::ceil(split[d][me + 1] * ncells[d] - 0.5));
+      b.lo[d] = lo;
+      b.n[d] = hi - lo;
+    } else {
+      b.nglobal[d] = 1;
+      b.origin[d] = domain->boxlo[d];
+      b.h[d] = 1.0;    // 2-D: a slice of unit depth
+      b.lo[d] = 0;
+      b.n[d] = 1;
+    }
+  }
+  int bad = 0;
+  for (int d = 0; d < b.dim; d++)
+    if (b.n[d] < sdph::fvm::kGhost) bad = 1;
+  int anybad = 0;
+  MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
+  if (anybad)
+    error->all(FLERR,
+               "fix fvm/gas: every rank needs at least {} cells along each axis (use more cells "
+               "or fewer ranks along that axis)",
+               sdph::fvm::kGhost);
+
+  std::array<sdph::fvm::FaceBc, 6> bc;
+  for (int f = 0; f < 6; f++) {
+    bc[f].type = static_cast<Bc>(bc_type[f]);
+    bc[f].pressure = bc_pressure[f];
+  }
+  for (const auto &p : patches) {
+    sdph::fvm::InletPatch ip;
+    for (int t = 0; t < 2; t++) {
+      ip.lo[t] = p.lo[t];
+      ip.hi[t] = p.hi[t];
+    }
+    bc[p.face].patches.push_back(ip);
+  }
+  sdph::fvm::GasProperties gas;
+  gas.rho = rho_g;
+  gas.mu = mu_g;
+  for (int d = 0; d < 3; d++) gas.gravity[d] = gravity[d];
+  sdph::fvm::SolverSettings set;
+  set.tolerance = tolerance;
+  set.max_iterations = max_iterations;
+  set.relax_u = relax;
+  exchange = std::make_unique<MpiExchange>(world, comm->procneigh, comm->procgrid);
+  solver = std::make_unique<sdph::fvm::GasSolver>(b, bc, gas, set, *exchange);
+  // start from the outlet pressure (or 0) everywhere
+  double p0 = 0.0;
+  for (int f = 0; f < 6; f++)
+    if (bc_type[f] == static_cast<int>(Bc::outlet)) p0 = bc_pressure[f];
+  std::fill(solver->p.begin(), solver->p.end(), p0);
+  work_s.assign(solver->block.size, 0.0);
+  update_inlets();
+}
+
+void FixFVMGas::init()
+{
+  const Block &b = solver->block;
+  for (int d = 0; d < b.dim; d++)
+    if (std::fabs(domain->boxlo[d] - b.origin[d]) > 1e-12 * std::fabs(b.h[d]) ||
+        std::fabs(domain->prd[d] - b.h[d] * b.nglobal[d]) > 1e-9 * domain->prd[d])
+      error->all(FLERR, "fix fvm/gas: the box changed since the grid was made");
+  if (mode == Mode::sdph && rho_s_keyword <= 0.0 && !force->pair_match("sdph/ktgf", 1))
+    error->all(FLERR, "fix fvm/gas: atom_style sdph needs rho_s (keyword, or pair sdph/ktgf)");
+  for (int f = 0; f < 6; f++)
+    if (!bc_velocity[f].variable.empty()) {
+      const int iv = input->variable->find(bc_velocity[f].variable.c_str());
+      if (iv < 0 || !input->variable->equalstyle(iv))
+        error->all(FLERR, "fix fvm/gas: bc {} inlet: variable {} is not an equal-style variable",
+                   face_names[f], bc_velocity[f].variable);
+    }
+  for (const auto &p : patches)
+    if (!p.velocity.variable.empty()) {
+      const int iv = input->variable->find(p.velocity.variable.c_str());
+      if (iv < 0 || !input->variable->equalstyle(iv))
+        error->all(FLERR, "fix fvm/gas: patch on {}: variable {} is not an equal-style variable",
+                   face_names[p.face], p.velocity.variable);
+    }
+}
+
+void FixFVMGas::update_inlets()
+{
+  auto value = [&](const VelocitySpec &v) {
+    if (v.variable.empty()) return v.value;
+    const int iv = input->variable->find(v.variable.c_str());
+    if (iv < 0) error->all(FLERR, "fix fvm/gas: variable {} does not exist", v.variable);
+    return input->variable->compute_equal(iv);
+  };
+  for (int f = 0; f < 6; f++)
+    if (bc_type[f] == static_cast<int>(Bc::inlet)) solver->bc[f].velocity = value(bc_velocity[f]);
+  std::vector<int> count(6, 0);
+  for (const auto &p : patches)
+    solver->bc[p.face].patches[count[p.face]++].velocity = value(p.velocity);
+}
+
+void FixFVMGas::setup(int)
+{
+  if (last_force_step == update->ntimestep) {
+    double **f = atom->f;
+    auto *avec = mode == Mode::sdph ? dynamic_cast<AtomVecSDPH *>(atom->avec) : nullptr;
+    double fsum[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < atom->nlocal; i++) {
+      if (!(atom->mask[i] & groupbit)) continue;
+      for (int d = 0; d < 3; d++) {
+        f[i][d] += stored[i][d];
+        fsum[d] += stored[i][d];
+      }
+      if (avec) avec->dtheta[i] += stored[i][3];
+    }
+    MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
+    return;
+  }
+  couple(false);
+}
+
+void FixFVMGas::post_force(int)
+{
+  couple(true);
+}
+
+double FixFVMGas::particle_rho_s(int i, const double *rho_s_type) const
+{
+  if (mode == Mode::dem) {
+    const double r = atom->radius[i];
+    const double v = domain->dimension == 2 ? MY_PI * r * r : 4.0 * MY_PI / 3.0 * r * r * r;
+    return atom->rmass[i] / v;
+  }
+  if (rho_s_type) return rho_s_type[atom->type[i]];
+  return rho_s_keyword;
+}
+
+// One coupling pass (PHYSICS.md section 8): deposit the solids volume, the drag coefficient
+// and the drag-free predicted velocity; solve the gas (on gas steps); interpolate the gas
+// velocity and pressure gradient back with the same normalised weights; add drag, the
+// pressure-gradient force and phi_gs.
+void FixFVMGas::couple(bool allow_solve)
+{
+  sdph::fvm::GasSolver &s = *solver;
+  const Block &b = s.block;
+  const int dim = b.dim;
+  const double dt = update->dt;
+  const bigint step = update->ntimestep;
+  const bool gas_step = allow_solve && (step % nevery == 0);
+  // on a gas step (and in the setup right after one, e.g. after read_restart) the drag
+  // coefficient comes from the gas velocity before that solve
+  const bool use_old = gas_step || (have_state && last_gas_step == step);
+
+  const double *rho_s_type = nullptr;
+  if (mode == Mode::sdph && rho_s_keyword <= 0.0) {
+    Pair *pair = force->pair_match("sdph/ktgf", 1);
+    int dm = 0;
+    if (pair) rho_s_type = static_cast<double *>(pair->extract("rho_s", dm));
+    if (!rho_s_type) error->all(FLERR, "fix fvm/gas: no rho_s from pair sdph/ktgf");
+  }
+  auto *avec = mode == Mode::sdph ? dynamic_cast<AtomVecSDPH *>(atom->avec) : nullptr;
+
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  double *rmass = atom->rmass;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  std::vector<ParticleCoupling> pcs;
+  pcs.reserve(nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    ParticleCoupling pc;
+    pc.i = i;
+    bool ok = sdph::fvm::make_stencil(s, -1, x[i], kernel, pc.cell);
+    for (int d = 0; d < dim && ok; d++)
+      ok = sdph::fvm::make_stencil(s, d, x[i], kernel, pc.face[d]);
+    if (!ok)
+      error->one(FLERR,
+                 "fix fvm/gas: atom {} at ({} {} {}) lies outside the grid cells its rank "
+                 "stores",
+                 atom->tag[i], x[i][0], x[i][1], x[i][2]);
+    pc.vs = rmass[i] / particle_rho_s(i, rho_s_type);
+    pcs.push_back(pc);
+  }
+
+  // 1. solids volume fraction at cells and faces
+  const double vcell = b.cell_volume();
+  auto deposit_fraction = [&](int grid, std::vector<double> &target) {
+    std::fill(work_s.begin(), work_s.end(), 0.0);
+    for (const auto &pc : pcs)
+      sdph::fvm::deposit(b, grid < 0 ? pc.cell : pc.face[grid], pc.vs / vcell, work_s);
+    exchange->add_halo(b, work_s.data());
+    int clamped = 0;
+    const int hi0 = grid == 0 ? b.face_end(0) : b.n[0];
+    const int hi1 = grid == 1 ? b.face_end(1) : b.n[1];
+    const int hi2 = grid == 2 ? b.face_end(2) : b.n[2];
+    for (int k = 0; k < hi2; k++)
+      for (int j = 0; j < hi1; j++)
+        for (int i = 0; i < hi0; i++) {
+          const std::size_t c = b.idx(i, j, k);
+          double a = 1.0 - work_s[c];
+          if (a < alpha_min) {
+            a = alpha_min;
+            clamped++;
+          }
+          target[c] = a;
+        }
+    return clamped;
+  };
+  int clamped = deposit_fraction(-1, s.alpha);
+  for (int d = 0; d < dim; d++) deposit_fraction(d, s.alpha_face[d]);
+  if (!have_state) {
+    s.alpha_old = s.alpha;
+    for (int d = 0; d < dim; d++) s.alpha_face_old[d] = s.alpha_face[d];
+  }
+  s.update_ghosts();
+  nclamped = 0;
+  MPI_Allreduce(&clamped, &nclamped, 1, MPI_INT, MPI_SUM, world);
+
+  // 2. drag coefficient per particle, partially eliminated over the particle step
+  sdph::GasTransport tr;
+  tr.rho_g = rho_g;
+  tr.mu_g = mu_g;
+  const auto &uref = use_old ? s.u_old : s.u;
+  for (auto &pc : pcs) {
+    const int i = pc.i;
+    const double ag = std::min(sdph::fvm::interpolate(b, pc.cell, s.alpha), 1.0);
+    const double as = std::max(1.0 - ag, 1e-12);
+    double slip2 = 0.0;
+    for (int d = 0; d < dim; d++) {
+      const double dv = sdph::fvm::interpolate(b, pc.face[d], uref[d]) - v[i][d];
+      slip2 += dv * dv;
+    }
+    const double dmean = mode == Mode::sdph ? avec->dmean[i] : 2.0 * atom->radius[i];
+    const double dvar = mode == Mode::sdph ? avec->dvar[i] : 0.0;
+    if (dmean <= 0.0) error->one(FLERR, "fix fvm/gas: atom {} has dmean <= 0", atom->tag[i]);
+    pc.beta = sdph::beta_group(as, dmean, dvar, std::sqrt(slip2), dim, tr);
+    const double kfull = pc.beta * pc.vs / as;
+    pc.k = kfull / (1.0 + kfull * dt / rmass[i]);
+    for (int d = 0; d < 3; d++) pc.vstar[d] = v[i][d] + dt * f[i][d] / rmass[i];
+  }
+
+  // 3. the gas step
+  if (gas_step) {
+    update_inlets();
+    for (int d = 0; d < dim; d++) {
+      std::fill(s.drag_k[d].begin(), s.drag_k[d].end(), 0.0);
+      std::fill(s.drag_s[d].begin(), s.drag_s[d].end(), 0.0);
+      if (two_way) {
+        for (const auto &pc : pcs) {
+          sdph::fvm::deposit(b, pc.face[d], pc.k, s.drag_k[d]);
+          sdph::fvm::deposit(b, pc.face[d], pc.k * pc.vstar[d], s.drag_s[d]);
+        }
+        exchange->add_halo(b, s.drag_k[d].data());
+        exchange->add_halo(b, s.drag_s[d].data());
+      }
+    }
+    const sdph::fvm::StepReport r = s.step(dt * nevery);
+    mass_in_total += r.mass_in;
+    mass_out_total += r.mass_out;
+    last_imbalance =
+        ((r.mass_in - r.mass_out) - (r.inventory_after - r.inventory_before)) / r.inventory_after;
+    last_res_u = r.residual_u;
+    last_res_c = r.residual_c;
+    last_iterations = r.iterations;
+    last_pressure_iterations = r.pressure_iterations;
+    last_gas_step = step;
+    have_state = true;
+    check_finite("after the gas step");
+    if (!r.converged && comm->me == 0)
+      error->warning(FLERR,
+                     "fix fvm/gas: SIMPLEC stopped at {} iterations at step {} (residuals {:.3e} "
+                     "{:.3e})",
+                     r.iterations, step, r.residual_u, r.residual_c);
+  }
+
+  // 4. forces on the particles with the gas fields of this step
+  double fsum[3] = {0.0, 0.0, 0.0};
+  std::array<std::vector<double>, 3> &gp = s.drag_s;    // reuse as pressure-gradient buffers
+  for (int d = 0; d < dim; d++) {
+    const int sd = b.stride[d];
+    std::vector<double> &g = gp[d];
+    for (std::size_t c = static_cast<std::size_t>(sd); c < b.size; c++)
+      g[c] = (s.p[c] - s.p[c - sd]) / b.h[d];
+  }
+  for (const auto &pc : pcs) {
+    const int i = pc.i;
+    for (int d = 0; d < dim; d++) {
+      const double ug = sdph::fvm::interpolate(b, pc.face[d], s.u[d]);
+      const double gradp = sdph::fvm::interpolate(b, pc.face[d], gp[d]);
+      const double fd = pc.k * (ug - pc.vstar[d]) - pc.vs * gradp;
+      if (!std::isfinite(fd))
+        error->one(FLERR, "fix fvm/gas: non-finite coupling force on atom {} at step {}",
+                   atom->tag[i], step);
+      f[i][d] += fd;
+      fsum[d] += fd;
+      stored[i][d] = fd;
+    }
+    for (int d = dim; d < 3; d++) stored[i][d] = 0.0;
+    stored[i][3] = 0.0;
+    if (avec) {
+      // phi_gs = -3 beta Theta (T1-24) enters (3/2) rho dTheta/dt: dtheta += (2/3) phi_gs / rho
+      stored[i][3] = -2.0 * pc.beta * avec->theta[i] / atom->rho[i];
+      avec->dtheta[i] += stored[i][3];
+    }
+  }
+  last_force_step = step;
+  MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
+
+  if (allow_solve && vtk_every > 0 && step % vtk_every == 0) write_vtk();
+}
+
+void FixFVMGas::check_finite(const char *where)
+{
+  const sdph::fvm::GasSolver &s = *solver;
+  const Block &b = s.block;
+  int bad = 0;
+  for (int k = 0; k < b.n[2] && !bad; k++)
+    for (int j = 0; j < b.n[1] && !bad; j++)
+      for (int i = 0; i < b.n[0] && !bad; i++) {
+        const std::size_t c = b.idx(i, j, k);
+        if (!std::isfinite(s.p[c])) bad = 1;
+        for (int d = 0; d < b.dim; d++)
+          if (!std::isfinite(s.u[d][c])) bad = 2;
+      }
+  int any = 0;
+  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
+  if (any)
+    error->all(FLERR, "fix fvm/gas: non-finite gas {} {} at step {} (residuals {} {})",
+               any == 1 ? "pressure" : "velocity", where, update->ntimestep, last_res_u,
+               last_res_c);
+}
+
+void FixFVMGas::gas_momentum(double *mom) const
+{
+  const sdph::fvm::GasSolver &s = *solver;
+  const Block &b = s.block;
+  double m[3] = {0.0, 0.0, 0.0};
+  for (int d = 0; d < b.dim; d++)
+    for (int k = 0; k < b.n[2] + (d == 2 ? b.face_end(2) - b.n[2] : 0); k++)
+      for (int j = 0; j < b.n[1] + (d == 1 ? b.face_end(1) - b.n[1] : 0); j++)
+        for (int i = 0; i < b.n[0] + (d == 0 ? b.face_end(0) - b.n[0] : 0); i++)
+          if (s.face_solved(d, i, j, k)) {
+            const std::size_t c = b.idx(i, j, k);
+            m[d] += rho_g * s.alpha_face[d][c] * s.u[d][c] * b.cell_volume();
+          }
+  MPI_Allreduce(m, mom, 3, MPI_DOUBLE, MPI_SUM, world);
+}
+
+// Plane average of a cell field at a height along the vertical axis (y in 2-D, z in 3-D),
+// interpolated linearly between cell layers; also the mean gas fraction there.
+double FixFVMGas::plane_average(const std::vector<double> &fld, double height,
+                                double &alpha_mean) const
+{
+  const Block &b = solver->block;
+  const int a = b.dim - 1;
+  double xi = (height - b.origin[a]) / b.h[a] - 0.5;
+  xi = std::max(0.0, std::min(xi, b.nglobal[a] - 1.0));
+  const int j0 = std::min(static_cast<int>(std::floor(xi)), b.nglobal[a] - 1);
+  const int j1 = std::min(j0 + 1, b.nglobal[a] - 1);
+  const double t = xi - j0;
+  double sums[5] = {0, 0, 0, 0, 0};    // f(j0), f(j1), count, alpha(j0), alpha(j1)
+  for (int k = 0; k < b.n[2]; k++)
+    for (int j = 0; j < b.n[1]; j++)
+      for (int i = 0; i < b.n[0]; i++) {
+        const int ijk[3] = {i, j, k};
+        const int gl = b.lo[a] + ijk[a];
+        const std::size_t c = b.idx(i, j, k);
+        if (gl == j0) {
+          sums[0] += fld[c];
+          sums[2] += 1.0;
+          sums[3] += solver->alpha[c];
+        }
+        if (gl == j1) {
+          sums[1] += fld[c];
+          sums[4] += solver->alpha[c];
+        }
+      }
+  double tot[5];
+  MPI_Allreduce(sums, tot, 5, MPI_DOUBLE, MPI_SUM, world);
+  alpha_mean = ((1 - t) * tot[3] + t * tot[4]) / tot[2];
+  return ((1 - t) * tot[0] + t * tot[1]) / tot[2];
+}
+
+double FixFVMGas::pressure_drop(double *alpha_mean) const
+{
+  if (!dp_set) {
+    if (alpha_mean) *alpha_mean = 0.0;
+    return 0.0;
+  }
+  double a0, a1;
+  const double dp = plane_average(solver->p, dp_lo, a0) - plane_average(solver->p, dp_hi, a1);
+  if (alpha_mean) {
+    // mean gas fraction of the cells with centres between the two heights
+    const Block &b = solver->block;
+    const int a = b.dim - 1;
+    double s[2] = {0, 0};
+    for (int k = 0; k < b.n[2]; k++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const int ijk[3] = {i, j, k};
+          const double z = b.origin[a] + (b.lo[a] + ijk[a] + 0.5) * b.h[a];
+          if (z >= dp_lo && z <= dp_hi) {
+            s[0] += solver->alpha[b.idx(i, j, k)];
+            s[1] += 1.0;
+          }
+        }
+    double t[2];
+    MPI_Allreduce(s, t, 2, MPI_DOUBLE, MPI_SUM, world);
+    *alpha_mean = t[1] > 0 ? t[0] / t[1] : 0.0;
+  }
+  return dp;
+}
+
+double FixFVMGas::compute_scalar()
+{
+  return pressure_drop(nullptr);
+}
+
+double FixFVMGas::compute_vector(int n)
+{
+  switch (n) {
+    case 0:
+      return pressure_drop(nullptr);
+    case 1:
+      return mass_in_total;
+    case 2:
+      return mass_out_total;
+    case 3:
+      return last_imbalance;
+    case 4:
+      return last_iterations;
+    case 5:
+      return last_res_u;
+    case 6:
+      return last_res_c;
+    case 7:
+      return solver->gas_mass();
+    case 8:
+      return last_pressure_iterations;
+    case 9:
+    case 10:
+    case 11: {
+      double m[3];
+      gas_momentum(m);
+      return m[n - 9];
+    }
+    case 12:
+    case 13:
+    case 14:
+      return coupling_force[n - 12];
+    case 15: {
+      double am = 0.0;
+      pressure_drop(&am);
+      return am;
+    }
+    case 16:
+      return nclamped;
+    default:
+      return 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   restart: the owned values of every field are gathered on rank 0 into global arrays of
+   (N0+1) x (N1+1) x (N2+1) slots (cells use [0,N), faces [0,N] along their axis), as fix
+   ttm/grid does; on reading each rank takes its own block back.
+------------------------------------------------------------------------- */
+
+namespace {
+struct FieldRef {
+  std::vector<double> *f;
+  int axis;    // -1: cell field, d: face field of axis d
+};
+std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s)
+{
+  std::vector<FieldRef> r = {{&s.alpha_old, -1}, {&s.p, -1}};
+  for (int d = 0; d < s.block.dim; d++) {
+    r.push_back({&s.u[d], d});
+    r.push_back({&s.u_old[d], d});
+    r.push_back({&s.alpha_face_old[d], d});
+  }
+  return r;
+}
+constexpr int kHeader = 13;
+}    // namespace
+
+void FixFVMGas::write_restart(FILE *fp)
+{
+  sdph::fvm::GasSolver &s = *solver;
+  const Block &b = s.block;
+  const int G[3] = {b.nglobal[0] + 1, b.nglobal[1] + 1, b.dim == 3 ? b.nglobal[2] + 1 : 1};
+  const std::size_t gsize = static_cast<std::size_t>(G[0]) * G[1] * G[2];
+  const auto fields = restart_fields(s);
+  std::vector<double> mine;
+  for (std::size_t q = 0; q < fields.size(); q++) {
+    const int ax = fields[q].axis;
+    int hi[3] = {b.n[0], b.n[1], b.n[2]};
+    if (ax >= 0) hi[ax] = b.face_end(ax);
+    for (int k = 0; k < hi[2]; k++)
+      for (int j = 0; j < hi[1]; j++)
+        for (int i = 0; i < hi[0]; i++) {
+          const std::size_t gi = (b.lo[0] + i) + G[0] * ((b.lo[1] + j) + G[1] * (b.lo[2] + k));
+          mine.push_back(static_cast<double>(q * gsize + gi));
+          mine.push_back((*fields[q].f)[b.idx(i, j, k)]);
+        }
+  }
+  int nmine = static_cast<int>(mine.size());
+  std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
+  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  std::vector<double> all;
+  if (comm->me == 0) {
+    for (int r = 1; r < comm->nprocs; r++) displs[r] = displs[r - 1] + counts[r - 1];
+    all.resize(displs.back() + counts.back());
+  }
+  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
+              0, world);
+  if (comm->me == 0) {
+    std::vector<double> list(kHeader + fields.size() * gsize, 0.0);
+    list[0] = b.nglobal[0];
+    list[1] = b.nglobal[1];
+    list[2] = b.nglobal[2];
+    list[3] = b.dim;
+    list[4] = have_state ? 1.0 : 0.0;
+    list[5] = static_cast<double>(last_gas_step);
+    list[6] = mass_in_total;
+    list[7] = mass_out_total;
+    list[8] = static_cast<double>(fields.size());
+    list[9] = last_imbalance;
+    list[10] = last_res_u;
+    list[11] = last_res_c;
+    list[12] = static_cast<double>(last_force_step);
+    for (std::size_t m = 0; m + 1 < all.size(); m += 2)
+      list[kHeader + static_cast<std::size_t>(all[m])] = all[m + 1];
+    const int size = static_cast<int>(list.size() * sizeof(double));
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list.data(), sizeof(double), list.size(), fp);
+  }
+}
+
+void FixFVMGas::restart(char *buf)
+{
+  sdph::fvm::GasSolver &s = *solver;
+  const Block &b = s.block;
+  const double *list = reinterpret_cast<const double *>(buf);
+  const auto fields = restart_fields(s);
+  if (static_cast<int>(list[0]) != b.nglobal[0] || static_cast<int>(list[1]) != b.nglobal[1] ||
+      static_cast<int>(list[2]) != b.nglobal[2] || static_cast<int>(list[3]) != b.dim ||
+      static_cast<std::size_t>(list[8]) != fields.size())
+    error->all(FLERR, "fix fvm/gas: restart file has a different grid");
+  have_state = list[4] != 0.0;
+  last_gas_step = static_cast<bigint>(list[5]);
+  mass_in_total = list[6];
+  mass_out_total = list[7];
+  last_imbalance = list[9];
+  last_res_u = list[10];
+  last_res_c = list[11];
+  last_force_step = static_cast<bigint>(list[12]);
+  const int G[3] = {b.nglobal[0] + 1, b.nglobal[1] + 1, b.dim == 3 ? b.nglobal[2] + 1 : 1};
+  const std::size_t gsize = static_cast<std::size_t>(G[0]) * G[1] * G[2];
+  for (std::size_t q = 0; q < fields.size(); q++) {
+    const int ax = fields[q].axis;
+    int hi[3] = {b.n[0], b.n[1], b.n[2]};
+    if (ax >= 0) hi[ax] = b.face_end(ax);
+    for (int k = 0; k < hi[2]; k++)
+      for (int j = 0; j < hi[1]; j++)
+        for (int i = 0; i < hi[0]; i++) {
+          const std::size_t gi = (b.lo[0] + i) + G[0] * ((b.lo[1] + j) + G[1] * (b.lo[2] + k));
+          (*fields[q].f)[b.idx(i, j, k)] = list[kHeader + q * gsize + gi];
+        }
+  }
+  s.alpha = s.alpha_old;
+  for (int d = 0; d < b.dim; d++) s.alpha_face[d] = s.alpha_face_old[d];
+  s.update_ghosts();
+  for (int d = 0; d < b.dim; d++) exchange->fill_halo(b, s.u_old[d].data());
+}
+
+/* ----------------------------------------------------------------------
+   VTK output: every rank writes its owned cells as one .vti piece; rank 0 writes the
+   .pvti that assembles them and the .pvd time series.
+------------------------------------------------------------------------- */
+
+void FixFVMGas::write_vtk()
+{
+  const sdph::fvm::GasSolver &s = *solver;
+  const Block &b = s.block;
+  const bigint step = update->ntimestep;
+  const double h2 = b.dim == 3 ? b.h[2] : 1.0;
+  auto piece_name = [&](int rank) {
+    return fmt::format("{}_{}_{}.vti", vtk_prefix, step, rank);
+  };
+  int ext[6] = {b.lo[0], b.lo[0] + b.n[0], b.lo[1], b.lo[1] + b.n[1], b.lo[2], b.lo[2] + b.n[2]};
+  const std::string whole = fmt::format("0 {} 0 {} 0 {}", b.nglobal[0], b.nglobal[1], b.nglobal[2]);
+  const std::string origin = fmt::format("{} {} {}", b.origin[0], b.origin[1], b.origin[2]);
+  const std::string spacing = fmt::format("{} {} {}", b.h[0], b.h[1], h2);
+  {
+    FILE *fp = fopen(piece_name(comm->me).c_str(), "w");
+    if (!fp) error->one(FLERR, "fix fvm/gas: cannot open VTK file {}", piece_name(comm->me));
+    const std::string e =
+        fmt::format("{} {} {} {} {} {}", ext[0], ext[1], ext[2], ext[3], ext[4], ext[5]);
+    fmt::print(fp,
+               "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" "
+               "byte_order=\"LittleEndian\">\n<ImageData WholeExtent=\"{}\" Origin=\"{}\" "
+               "Spacing=\"{}\">\n<Piece Extent=\"{}\">\n<CellData Scalars=\"alpha_g\" "
+               "Vectors=\"velocity\">\n",
+               whole, origin, spacing, e);
+    auto scalar = [&](const char *name, const std::vector<double> &fld) {
+      fmt::print(fp, "<DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">\n", name);
+      for (int k = 0; k < b.n[2]; k++)
+        for (int j = 0; j < b.n[1]; j++)
+          for (int i = 0; i < b.n[0]; i++) fmt::print(fp, "{:.10g}\n", fld[b.idx(i, j, k)]);
+      fmt::print(fp, "</DataArray>\n");
+    };
+    scalar("alpha_g", s.alpha);
+    scalar("pressure", s.p);
+    fmt::print(fp,
+               "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" "
+               "format=\"ascii\">\n");
+    for (int k = 0; k < b.n[2]; k++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t c = b.idx(i, j, k);
+          double uc[3] = {0, 0, 0};
+          for (int d = 0; d < b.dim; d++) uc[d] = 0.5 * (s.u[d][c] + s.u[d][c + b.stride[d]]);
+          fmt::print(fp, "{:.10g} {:.10g} {:.10g}\n", uc[0], uc[1], uc[2]);
+        }
+    fmt::print(fp, "</DataArray>\n</CellData>\n</Piece>\n</ImageData>\n</VTKFile>\n");
+    fclose(fp);
+  }
+  std::vector<int> all(6 * comm->nprocs);
+  MPI_Gather(ext, 6, MPI_INT, all.data(), 6, MPI_INT, 0, world);
+  if (comm->me != 0) return;
+  const std::string pvti = fmt::format("{}_{}.pvti", vtk_prefix, step);
+  FILE *fp = fopen(pvti.c_str(), "w");
+  if (!fp) error->one(FLERR, "fix fvm/gas: cannot open VTK file {}", pvti);
+  fmt::print(fp,
+             "<?xml version=\"1.0\"?>\n<VTKFile type=\"PImageData\" version=\"0.1\" "
+             "byte_order=\"LittleEndian\">\n<PImageData WholeExtent=\"{}\" GhostLevel=\"0\" "
+             "Origin=\"{}\" Spacing=\"{}\">\n<PCellData Scalars=\"alpha_g\" "
+             "Vectors=\"velocity\">\n<PDataArray type=\"Float64\" Name=\"alpha_g\"/>\n"
+             "<PDataArray type=\"Float64\" Name=\"pressure\"/>\n<PDataArray type=\"Float64\" "
+             "Name=\"velocity\" NumberOfComponents=\"3\"/>\n</PCellData>\n",
+             whole, origin, spacing);
+  for (int r = 0; r < comm->nprocs; r++) {
+    std::string piece = piece_name(r);
+    const auto slash = piece.find_last_of('/');
+    if (slash != std::string::npos) piece = piece.substr(slash + 1);
+    fmt::print(fp, "<Piece Extent=\"{} {} {} {} {} {}\" Source=\"{}\"/>\n", all[6 * r],
+               all[6 * r + 1], all[6 * r + 2], all[6 * r + 3], all[6 * r + 4], all[6 * r + 5],
+               piece);
+  }
+  fmt::print(fp, "</PImageData>\n</VTKFile>\n");
+  fclose(fp);
+  std::string pvti_base = pvti;
+  const auto slash = pvti_base.find_last_of('/');
+  if (slash != std::string::npos) pvti_base = pvti_base.substr(slash + 1);
+  vtk_series.emplace_back(update->atime + (step - update->atimestep) * update->dt, pvti_base);
+  const std::string pvd = vtk_prefix + ".pvd";
+  fp = fopen(pvd.c_str(), "w");
+  if (!fp) error->one(FLERR, "fix fvm/gas: cannot open VTK file {}", pvd);
+  fmt::print(fp,
+             "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
+             "<Collection>\n");
+  for (const auto &[t, name] : vtk_series)
+    fmt::print(fp, "<DataSet timestep=\"{:.10g}\" part=\"0\" file=\"{}\"/>\n", t, name);
+  fmt::print(fp, "</Collection>\n</VTKFile>\n");
+  fclose(fp);
+}
+
+double FixFVMGas::memory_usage()
+{
+  return static_cast<double>(solver->block.size) * sizeof(double) * 40;
+}

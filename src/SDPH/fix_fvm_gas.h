@@ -1,0 +1,125 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   SDPH package for LAMMPS: smoothed discrete particle hydrodynamics.
+   fix fvm/gas: embedded finite-volume gas solver on a Cartesian grid split over the MPI
+   ranks like the atoms, coupled both ways with an atom group (atom_style sdph or DEM
+   spheres); see doc/fix_fvm_gas.rst and PHYSICS.md sections 4, 5 and 8.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+// clang-format off
+FixStyle(fvm/gas,FixFVMGas);
+// clang-format on
+#else
+
+#ifndef LMP_FIX_FVM_GAS_H
+#define LMP_FIX_FVM_GAS_H
+
+#include "fix.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sdph {
+namespace fvm {
+  class GasSolver;
+  class Exchange;
+}    // namespace fvm
+}    // namespace sdph
+
+namespace LAMMPS_NS {
+
+class FixFVMGas : public Fix {
+ public:
+  FixFVMGas(class LAMMPS *, int, char **);
+  ~FixFVMGas() override;
+  int setmask() override;
+  void init() override;
+  void setup(int) override;
+  void post_force(int) override;
+  double compute_scalar() override;
+  double compute_vector(int) override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double memory_usage() override;
+  void grow_arrays(int) override;
+  void copy_arrays(int, int, int) override;
+  int pack_exchange(int, double *) override;
+  int unpack_exchange(int, double *) override;
+  int pack_restart(int, double *) override;
+  void unpack_restart(int, int) override;
+  int size_restart(int) override;
+  int maxsize_restart() override;
+
+ private:
+  enum class Mode { sdph, dem };
+  Mode mode;
+  int nevery;
+  int ncells[3];
+  double cell_size[3];
+  bool by_size;
+  double kernel;
+  double alpha_min;
+  bool two_way;
+  double rho_s_keyword;
+  double dp_lo, dp_hi;
+  bool dp_set;
+  int vtk_every;
+  std::string vtk_prefix;
+  std::vector<std::pair<double, std::string>> vtk_series;
+
+  // boundary specification (6 faces) and the equal-style variables of inlet velocities
+  struct VelocitySpec {
+    double value = 0.0;
+    std::string variable;    // empty: constant
+  };
+  struct PatchSpec {
+    int face;
+    double lo[2], hi[2];
+    VelocitySpec velocity;
+  };
+  int bc_type[6];
+  VelocitySpec bc_velocity[6];
+  double bc_pressure[6];
+  std::vector<PatchSpec> patches;
+  double gravity[3];
+  double rho_g, mu_g;
+  double tolerance;
+  int max_iterations;
+  double relax;
+
+  std::unique_ptr<sdph::fvm::Exchange> exchange;
+  std::unique_ptr<sdph::fvm::GasSolver> solver;
+  bool have_state;         // gas fields hold a solution (else alpha_old comes from the atoms)
+  bigint last_gas_step;    // time step of the last gas solve
+
+  // diagnostics
+  double mass_in_total, mass_out_total, last_imbalance, last_res_u, last_res_c;
+  int last_iterations, last_pressure_iterations, nclamped;
+  double coupling_force[3];
+
+  std::vector<double> work_s;    // deposit buffer
+
+  // Per atom: the coupling force and the dtheta source applied at step last_force_step.
+  // A run's setup at that same step (a second `run`, or after read_restart) re-applies
+  // them instead of recomputing from the full-step velocity, so that split runs continue
+  // exactly like unbroken ones.
+  double **stored;
+  bigint last_force_step;
+  static constexpr int kStored = 4;
+
+  void create_grid();
+  void update_inlets();
+  void couple(bool allow_solve);
+  double particle_rho_s(int i, const double *rho_s_type) const;
+  void check_finite(const char *where);
+  void write_vtk();
+  double plane_average(const std::vector<double> &f, double height, double &alpha_mean) const;
+  void gas_momentum(double *mom) const;
+  double pressure_drop(double *alpha_mean) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

@@ -1,0 +1,95 @@
+#include "sdph_fvm_coupling.h"
+
+#include <cmath>
+
+namespace sdph {
+namespace fvm {
+
+  namespace {
+    // 1-D cubic B-spline of q = |x|/h (unnormalised; renormalised by the caller)
+    double bspline(double q)
+    {
+      if (q < 1.0) return 2.0 / 3.0 - q * q + 0.5 * q * q * q;
+      if (q < 2.0) return (2.0 - q) * (2.0 - q) * (2.0 - q) / 6.0;
+      return 0.0;
+    }
+  }    // namespace
+
+  bool axis_weights(const GasSolver &s, int a, int face_axis, double x, double kernel,
+                    AxisWeights &out)
+  {
+    const Block &b = s.block;
+    out.count = 0;
+    if (a >= b.dim) {    // the single layer of a 2-D slice
+      out.first = 0;
+      out.count = 1;
+      out.w[0] = 1.0;
+      return true;
+    }
+    const bool faces = face_axis == a;
+    const double h = b.h[a], hk = kernel * h;
+    const double shift = faces ? 0.0 : 0.5;
+    // global node index range within 2 hk of x
+    const double xi = (x - b.origin[a]) / h - shift;
+    const int g0 = static_cast<int>(std::ceil(xi - 2.0 * kernel - 1e-12));
+    const int g1 = static_cast<int>(std::floor(xi + 2.0 * kernel + 1e-12));
+    const int N = b.nglobal[a];
+    double sum = 0.0;
+    out.first = g0 - b.lo[a];
+    for (int gi = g0; gi <= g1; gi++) {
+      double w = bspline(std::fabs(xi - gi) * h / hk);
+      bool exists;
+      if (faces)
+        exists = s.face_active(a, gi);
+      else
+        exists = b.periodic[a] || (gi >= 0 && gi < N);
+      if (!exists) w = 0.0;
+      const int local = gi - b.lo[a];
+      if (w > 0.0 && (local < -b.g[a] || local >= b.n[a] + b.g[a])) return false;
+      if (out.count >= 6) return false;
+      out.w[out.count++] = w;
+      sum += w;
+    }
+    if (sum <= 0.0) return false;
+    for (int k = 0; k < out.count; k++) out.w[k] /= sum;
+    // drop zero-weight nodes at the ends (they may lie outside the stored block)
+    while (out.count > 0 && out.w[0] == 0.0) {
+      for (int k = 1; k < out.count; k++) out.w[k - 1] = out.w[k];
+      out.count--;
+      out.first++;
+    }
+    while (out.count > 0 && out.w[out.count - 1] == 0.0) out.count--;
+    return true;
+  }
+
+  bool make_stencil(const GasSolver &s, int grid, const double x[3], double kernel, Stencil3 &st)
+  {
+    for (int a = 0; a < 3; a++)
+      if (!axis_weights(s, a, grid, x[a], kernel, st.ax[a])) return false;
+    return true;
+  }
+
+  double interpolate(const Block &b, const Stencil3 &st, const std::vector<double> &f)
+  {
+    double v = 0.0;
+    for (int k = 0; k < st.ax[2].count; k++)
+      for (int j = 0; j < st.ax[1].count; j++) {
+        const double wjk = st.ax[2].w[k] * st.ax[1].w[j];
+        const std::size_t base = b.idx(st.ax[0].first, st.ax[1].first + j, st.ax[2].first + k);
+        for (int i = 0; i < st.ax[0].count; i++) v += wjk * st.ax[0].w[i] * f[base + i];
+      }
+    return v;
+  }
+
+  void deposit(const Block &b, const Stencil3 &st, double value, std::vector<double> &f)
+  {
+    for (int k = 0; k < st.ax[2].count; k++)
+      for (int j = 0; j < st.ax[1].count; j++) {
+        const double wjk = value * st.ax[2].w[k] * st.ax[1].w[j];
+        const std::size_t base = b.idx(st.ax[0].first, st.ax[1].first + j, st.ax[2].first + k);
+        for (int i = 0; i < st.ax[0].count; i++) f[base + i] += wjk * st.ax[0].w[i];
+      }
+  }
+
+}    // namespace fvm
+}    // namespace sdph

@@ -1,0 +1,363 @@
+// fix fvm/gas driven through LAMMPS: settling, coupling conservation, a fixed packed bed
+// against Ergun, the gas mass balance, restart, VTK output and bad input.
+#include "lammps_fixture.h"
+
+#include "fix.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace sdph_test;
+
+namespace {
+
+double fix_vector(LAMMPS_NS::LAMMPS *lmp, const std::string &id, int i)
+{
+  const int ifix = lmp->modify->find_fix(id);
+  EXPECT_GE(ifix, 0);
+  return lmp->modify->fix[ifix]->compute_vector(i);
+}
+
+// Terminal velocity of one grain under Schiller-Naumann drag (no buoyancy: the gas carries
+// no gravity in these tests).
+double schiller_naumann_terminal(double d, double rho_s, double g)
+{
+  const double mu = 1.7895e-5, rho = 1.225;
+  const double m = rho_s * M_PI * d * d * d / 6.0;
+  double v = 0.1;
+  for (int k = 0; k < 500; k++) {
+    const double re = rho * d * v / mu;
+    v = m * g / (3.0 * M_PI * mu * d * (1.0 + 0.15 * std::pow(re, 0.687)));
+  }
+  return v;
+}
+
+const char *periodic_box = R"(
+units si
+boundary p p p
+region box block 0 0.04 0 0.04 0 0.04
+create_box 1 box
+create_atoms 1 single 0.02 0.02 0.02
+pair_style zero 0.001
+pair_coeff * *
+neighbor 0.001 bin
+fix g all gravity 9.81 vector 0 0 -1
+timestep 1e-4
+)";
+
+}    // namespace
+
+// One DEM sphere (atom_style sphere) falling through gas at rest reaches the terminal
+// velocity of Schiller-Naumann / Wen-Yu drag within 2 %.
+TEST(FixFvmGas, DemSphereSettlesAtSchillerNaumannTerminalVelocity)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           std::string("atom_style sphere\natom_modify map array\n") + periodic_box +
+               "set atom 1 diameter 100e-6 density 2500\n"
+               "fix gas all fvm/gas cells 4 4 4 every 10 coupling one\n"
+               "fix nve all nve/sphere\nrun 4000");
+  const auto a = gather_atoms(lmp.get(), {"vz"});
+  const double vt = schiller_naumann_terminal(100e-6, 2500, 9.81);
+  std::printf("[ settling ] DEM sphere 100 um: v %.5f m/s, Schiller-Naumann %.5f m/s\n",
+              -a.at(1)[0], vt);
+  EXPECT_NEAR(-a.at(1)[0] / vt, 1.0, 0.02);
+}
+
+// One dilute SDPH parcel of 220 grains falls like each of its grains.
+TEST(FixFvmGas, DiluteSdphParcelSettlesAtSchillerNaumannTerminalVelocity)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           std::string("atom_style sdph\natom_modify map array\n") + periodic_box +
+               "set_sdph all dmean 100e-6 dvar 0 ngrain 220 mass/grains 2500 rho 1\n"
+               "fix gas all fvm/gas cells 4 4 4 every 10 coupling one rho_s 2500\n"
+               "fix nve all nve\nrun 4000");
+  const auto a = gather_atoms(lmp.get(), {"vz"});
+  const double vt = schiller_naumann_terminal(100e-6, 2500, 9.81);
+  std::printf("[ settling ] SDPH parcel 220 x 100 um: v %.5f m/s, Schiller-Naumann %.5f m/s\n",
+              -a.at(1)[0], vt);
+  EXPECT_NEAR(-a.at(1)[0] / vt, 1.0, 0.02);
+}
+
+// Closed periodic box, no gravity: drag brings the gas and the parcels to a common velocity
+// while the total momentum stays constant.  Velocity Verlet applies the coupling force of
+// the last step only half, so the conserved total is p_gas + p_particles + dt/2 F_coupling.
+TEST(FixFvmGas, PeriodicBoxConservesTotalMomentumWhileDragEquilibrates)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p p p
+region box block 0 0.1 0 0.1 -0.001 0.001
+create_box 1 box
+lattice sq 0.02
+create_atoms 1 box
+variable vx atom 0.3+0.2*sin(7*id)
+variable vy atom 0.1*cos(3*id)
+set_sdph all dmean 200e-6 dvar 1e-9 rho 1500
+set_sdph all mass 0.3
+velocity all set v_vx v_vy 0
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+fix gas all fvm/gas cells 10 10 tol 1e-11 iterations 500 rho_s 2500
+fix nve all nve
+fix 2d all enforce2d
+run 0
+)");
+  const double dt = 1e-4;
+  auto total = [&](double *p, double *scale) {
+    const auto a = gather_atoms(lmp.get(), {"mass", "vx", "vy"});
+    double part[2] = {0, 0}, s = 0;
+    for (const auto &[id, f] : a) {
+      part[0] += f[0] * f[1];
+      part[1] += f[0] * f[2];
+      s += f[0] * std::hypot(f[1], f[2]);
+    }
+    for (int d = 0; d < 2; d++)
+      p[d] = part[d] + fix_vector(lmp.get(), "gas", 9 + d) +
+          0.5 * dt * fix_vector(lmp.get(), "gas", 12 + d);
+    if (scale) *scale = s;
+    return part[0];
+  };
+  double p0[2], scale;
+  const double part0 = total(p0, &scale);
+  for (int k = 0; k < 5; k++) {
+    commands(lmp.get(), "run 40");
+    double p[2];
+    total(p, nullptr);
+    for (int d = 0; d < 2; d++)
+      EXPECT_NEAR(p[d], p0[d], 1e-10 * scale) << "after " << 40 * (k + 1) << " steps, axis " << d;
+    EXPECT_EQ(fix_vector(lmp.get(), "gas", 16), 0.0) << "no cell may hit alpha_min here";
+  }
+  double p[2];
+  const double part = total(p, nullptr);
+  const auto a = gather_atoms(lmp.get(), {"mass"});
+  double mpart = 0.0;
+  for (const auto &[id, f] : a) mpart += f[0];
+  const double ugas = fix_vector(lmp.get(), "gas", 9) / fix_vector(lmp.get(), "gas", 7);
+  std::printf("[ momentum ] particles %.8e -> %.8e, gas velocity %.5f m/s, particles %.5f m/s, "
+              "drift %.2e (scale %.3e)\n",
+              part0, part, ugas, part / mpart, p[0] - p0[0], scale);
+  // the light gas is dragged to the particles' mean velocity
+  EXPECT_NEAR(ugas / (part / mpart), 1.0, 0.05);
+}
+
+// A packed bed of SDPH parcels held still (no integrator) in a column with a uniform
+// inlet: pressure drop per length equals Ergun at the bed's own voidage, at three
+// superficial velocities below U_mf.
+TEST(FixFvmGas, FixedPackedBedPressureDropMatchesErgun)
+{
+  const double d = 285e-6, rho_s = 3060, mu = 1.7895e-5, rho = 1.225;
+  for (double U : {0.03, 0.06, 0.1}) {
+    auto lmp = make_lammps();
+    commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+region box block 0 0.114 0 0.342 -0.001 0.001
+create_box 1 box
+lattice sq 0.0057
+region bed block 0 0.114 0 0.228 -0.001 0.001 units box
+create_atoms 1 region bed
+set_sdph all dmean 285e-6 dvar 0 rho 1683
+variable m equal 1683*0.0057*0.0057
+set_sdph all mass ${m}
+pair_style zero 0.01
+pair_coeff * *
+timestep 5e-5
+)");
+    commands(lmp.get(),
+             "fix gas all fvm/gas size 0.0114 0.0114 rho_s 3060 tol 1e-8 "
+             "bc ylo inlet " +
+                 std::to_string(U) + " bc yhi outlet 0 dp 0.05 0.18");
+    commands(lmp.get(), "run 60");
+    const double dp = fix_vector(lmp.get(), "gas", 0);
+    const double eps = fix_vector(lmp.get(), "gas", 15);
+    const double as = 1.0 - eps, L = 0.13;
+    const double ergun = 150 * as * as * mu * U / (eps * eps * eps * d * d) +
+        1.75 * rho * as * U * U / (eps * eps * eps * d);
+    std::printf("[ packed bed ] U %.3f m/s, voidage %.4f: dp/L %.1f Pa/m, Ergun %.1f Pa/m, "
+                "ratio %.4f\n",
+                U, eps, dp / L, ergun, dp / L / ergun);
+    EXPECT_NEAR(dp / L / ergun, 1.0, 0.02) << "U " << U;
+    (void) rho_s;
+  }
+}
+
+// Parcels cross an inlet/outlet column: gas in - out = change of the inventory every step.
+TEST(FixFvmGas, GasMassBalancePerStep)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+region box block 0 0.1 0 0.2 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+region blob block 0.02 0.08 0.05 0.1 -0.001 0.001 units box
+create_atoms 1 region blob
+set_sdph all dmean 285e-6 dvar 0 rho 1500 mass 0.1
+velocity all set 0.2 0.5 0
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+variable vin equal 0.1+2*step*dt
+fix gas all fvm/gas cells 10 20 rho_s 3060 bc ylo inlet 0.1 bc yhi outlet 0 patch ylo 0.04 0.06 v_vin
+fix nve all nve
+fix 2d all enforce2d
+)");
+  for (int k = 0; k < 20; k++) {
+    commands(lmp.get(), "run 1");
+    const double imbalance = fix_vector(lmp.get(), "gas", 3);
+    EXPECT_LT(std::fabs(imbalance), 1e-8) << "step " << k + 1;
+  }
+  EXPECT_GT(fix_vector(lmp.get(), "gas", 1), 0.0);
+}
+
+namespace {
+const char *restart_scene = R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+region box block 0 0.1 0 0.15 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+region blob block 0.02 0.08 0.02 0.07 -0.001 0.001 units box
+create_atoms 1 region blob
+variable vx atom 0.1*sin(5*id)
+set_sdph all dmean 285e-6 dvar 1e-10 rho 1500 mass 0.08 theta 1e-4
+velocity all set v_vx 0.1 0
+)";
+const char *restart_run = R"(
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+fix g all gravity 9.81 vector 0 -1 0
+variable vin equal 0.3+(step>20)*1.5
+fix gas all fvm/gas cells 10 15 every 2 rho_s 3060 gravity 0 -9.81 0 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.04 0.06 v_vin
+fix nve all nve
+fix 2d all enforce2d
+)";
+}    // namespace
+
+// A run split by write_restart / read_restart continues exactly like the unbroken run.
+TEST(FixFvmGas, RestartSplitRunMatchesUnbrokenRun)
+{
+  const std::string dir = scratch_dir("fvm_restart");
+  auto whole = make_lammps();
+  commands(whole.get(), std::string(restart_scene) + restart_run + "run 60");
+  auto first = make_lammps();
+  commands(first.get(),
+           std::string(restart_scene) + restart_run + "run 30\nwrite_restart " + dir +
+               "/gas.restart");
+  auto second = make_lammps();
+  commands(second.get(), "read_restart " + dir + "/gas.restart\n" + restart_run + "run 30");
+  const auto a = gather_atoms(whole.get(), {"x", "y", "vx", "vy", "theta"});
+  const auto b = gather_atoms(second.get(), {"x", "y", "vx", "vy", "theta"});
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto &[id, f] : a)
+    for (size_t k = 0; k < f.size(); k++)
+      EXPECT_NEAR(b.at(id)[k], f[k], 1e-12 * std::max(std::fabs(f[k]), 1e-3))
+          << "atom " << id << " field " << k;
+  for (int i : {0, 1, 2, 7, 9, 10}) {
+    const double va = fix_vector(whole.get(), "gas", i), vb = fix_vector(second.get(), "gas", i);
+    EXPECT_NEAR(vb, va, 1e-12 * std::max(std::fabs(va), 1e-12)) << "vector " << i;
+  }
+  EXPECT_GT(fix_vector(whole.get(), "gas", 1), 0.0);
+}
+
+// VTK output: the pieces, the .pvti and the .pvd series are written and hold every cell.
+TEST(FixFvmGas, WritesVtkSeries)
+{
+  const std::string dir = scratch_dir("fvm_vtk");
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           std::string(restart_scene) + restart_run + "unfix gas\n" +
+               "fix gas all fvm/gas cells 10 15 rho_s 3060 bc ylo inlet 0.3 bc yhi "
+               "outlet 0 vtk 5 " +
+               dir + "/gas\nrun 10");
+  std::ifstream pvd(dir + "/gas.pvd");
+  std::stringstream ss;
+  ss << pvd.rdbuf();
+  EXPECT_NE(ss.str().find("gas_5.pvti"), std::string::npos);
+  EXPECT_NE(ss.str().find("gas_10.pvti"), std::string::npos);
+  std::ifstream piece(dir + "/gas_10_0.vti");
+  std::string line;
+  int values = 0;
+  bool in_alpha = false;
+  while (std::getline(piece, line)) {
+    if (line.find("Name=\"alpha_g\"") != std::string::npos) {
+      in_alpha = true;
+      continue;
+    }
+    if (line.find("</DataArray>") != std::string::npos) in_alpha = false;
+    if (in_alpha) {
+      const double a = std::stod(line);
+      EXPECT_GT(a, 0.0);
+      EXPECT_LE(a, 1.0);
+      values++;
+    }
+  }
+  EXPECT_EQ(values, 150);
+}
+
+TEST(FixFvmGas, BadInputGivesNamedErrors)
+{
+  auto error_of = [](const std::string &script) {
+    auto lmp = make_lammps();
+    return error_message([&] {
+      commands(lmp.get(), script);
+    });
+  };
+  const std::string box = R"(
+units si
+dimension 2
+atom_style sdph
+boundary p f p
+region box block 0 0.1 0 0.2 -0.001 0.001
+create_box 1 box
+create_atoms 1 single 0.05 0.05 0
+)";
+  auto has = [](const std::string &msg, const std::string &what) {
+    EXPECT_NE(msg.find(what), std::string::npos) << "message: " << msg;
+  };
+  has(error_of(box + "fix gas all fvm/gas size 0.03 0.02 rho_s 2500"),
+      "fix fvm/gas: size 0.03 does not divide the box length 0.1 along x (the grid must cover "
+      "the box)");
+  has(error_of(box + "fix gas all fvm/gas cells 10 20 bc ylo inlet 0.1 patch ylo 0.05 0.2 1"),
+      "fix fvm/gas: patch on ylo extends outside the face (x in [0,0.1])");
+  has(error_of(box + "fix gas all fvm/gas cells 10 20 colour blue"),
+      "fix fvm/gas: unknown keyword colour");
+  has(error_of(box + "fix gas all fvm/gas cells 10 20 bc xlo wall"),
+      "fix fvm/gas: bc on xlo: the box is periodic along this axis");
+  has(error_of(box + "fix gas all fvm/gas cells 10 20 kernel 3"),
+      "fix fvm/gas: kernel must be in [0.5,1]");
+  has(error_of(box + "fix gas all fvm/gas cells 2 20"),
+      "fix fvm/gas: every rank needs at least 3 cells");
+  has(error_of(box + "fix gas all fvm/gas cells 10 20\nrun 0"),
+      "fix fvm/gas: atom_style sdph needs rho_s");
+  has(error_of("units si\natom_style atomic\nregion b block 0 1 0 1 0 1\ncreate_box 1 b\n"
+               "fix gas all fvm/gas cells 4 4 4"),
+      "fix fvm/gas: the group must be atom_style sdph or sphere");
+}
