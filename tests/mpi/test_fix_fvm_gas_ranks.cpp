@@ -1,0 +1,107 @@
+// fix fvm/gas on 1 and 2 ranks: the grid is split like the atoms and the results agree
+// within the solver tolerance (residuals 1e-10: particle and gas values within 1e-8).
+#include "lammps_fixture.h"
+
+#include "fix.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sdph_test;
+
+namespace {
+
+const char *build_scene = R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+region box block 0 0.12 0 0.24 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+region bed block 0.01 0.11 0.01 0.1 -0.001 0.001 units box
+create_atoms 1 region bed
+variable vx atom 0.05*sin(5*id)
+set_sdph all dmean 285e-6 dvar 1e-10 rho 1500 mass 0.08 theta 1e-4
+velocity all set v_vx 0.0 0
+)";
+
+std::string run_script()
+{
+  return R"(
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+fix g all gravity 9.81 vector 0 -1 0
+variable vin equal 0.3+(step>10)*2.0
+fix gas all fvm/gas cells 12 24 rho_s 3060 tol 1e-10 iterations 1000 gravity 0 -9.81 0 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.05 0.07 v_vin dp 0.02 0.09
+fix nve all nve
+fix 2d all enforce2d
+run 40
+)";
+}
+
+double fix_vector(LAMMPS_NS::LAMMPS *lmp, int i)
+{
+  return lmp->modify->fix[lmp->modify->find_fix("gas")]->compute_vector(i);
+}
+
+void compare(const std::string &name, const std::string &procs)
+{
+  ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
+  const std::string dir = scratch_dir("fvm_ranks_" + name);
+  const std::string data = dir + "/bed.data";
+  {
+    auto builder = make_lammps(MPI_COMM_SELF);
+    commands(builder.get(), build_scene);
+    if (world_rank() == 0) commands(builder.get(), "write_data " + data);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  auto read = [&](const std::string &p) {
+    return "units si\ndimension 2\natom_style sdph\natom_modify map array\nboundary p f p\n" + p +
+        "read_data " + data + "\n";
+  };
+  auto serial = make_lammps(MPI_COMM_SELF);
+  commands(serial.get(), read("") + run_script());
+  auto parallel = make_lammps(MPI_COMM_WORLD);
+  commands(parallel.get(), read(procs) + run_script());
+
+  const std::vector<std::string> f = {"x", "y", "vx", "vy", "theta"};
+  const auto one = gather_atoms(serial.get(), f);
+  const auto two = gather_atoms(parallel.get(), f);
+  ASSERT_EQ(one.size(), two.size());
+  double vmax = 0.0, worst = 0.0;
+  for (const auto &[id, v] : one) vmax = std::max(vmax, std::hypot(v[2], v[3]));
+  for (const auto &[id, v] : one) {
+    for (int k : {2, 3}) worst = std::max(worst, std::fabs(two.at(id)[k] - v[k]) / vmax);
+    for (int k : {0, 1}) EXPECT_NEAR(two.at(id)[k], v[k], 1e-10) << "atom " << id;
+  }
+  EXPECT_LT(worst, 1e-8) << "largest velocity difference relative to the largest velocity";
+  for (int i : {0, 1, 2, 7, 9, 10}) {
+    const double a = fix_vector(serial.get(), i), b = fix_vector(parallel.get(), i);
+    EXPECT_NEAR(b, a, 1e-8 * std::max(std::fabs(a), 1e-9)) << "fix vector " << i;
+  }
+  // compute_vector is collective: every rank asks
+  const double dp1 = fix_vector(serial.get(), 0), dp2 = fix_vector(parallel.get(), 0);
+  if (world_rank() == 0)
+    std::printf("[ ranks %s ] max velocity difference / max velocity %.3e, dp %.6f vs %.6f Pa\n",
+                name.c_str(), worst, dp1, dp2);
+  EXPECT_GT(std::fabs(dp1), 1.0);
+}
+
+}    // namespace
+
+TEST(FixFvmGasRanks, SplitAlongTheHeightMatchesOneRank)
+{
+  compare("y", "processors 1 2 1\n");
+}
+
+TEST(FixFvmGasRanks, SplitAcrossTheJetMatchesOneRank)
+{
+  compare("x", "processors 2 1 1\n");
+}
