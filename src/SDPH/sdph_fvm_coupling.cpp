@@ -50,7 +50,22 @@ namespace fvm {
       out.w[out.count++] = w;
       sum += w;
     }
-    if (sum <= 0.0) return false;
+    if (sum <= 0.0) {
+      // a narrow kernel at a wall or inlet face reaches no node that moves with the gas: take
+      // the nearest one that does
+      for (int k = 0; k < out.count; k++) {
+        const int gi = g0 + k;
+        const bool exists = faces ? s.face_active(a, gi) : (b.periodic[a] || (gi >= 0 && gi < N));
+        const int local = gi - b.lo[a];
+        if (exists && std::fabs(xi - gi) <= 1.0 + 1e-12 && local >= -b.g[a] &&
+            local < b.n[a] + b.g[a]) {
+          out.w[k] = 1.0;
+          sum = 1.0;
+          break;
+        }
+      }
+      if (sum <= 0.0) return false;
+    }
     for (int k = 0; k < out.count; k++) out.w[k] /= sum;
     // drop zero-weight nodes at the ends (they may lie outside the stored block)
     while (out.count > 0 && out.w[0] == 0.0) {

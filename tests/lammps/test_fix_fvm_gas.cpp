@@ -361,3 +361,53 @@ create_atoms 1 single 0.05 0.05 0
                "fix gas all fvm/gas cells 4 4 4"),
       "fix fvm/gas: the group must be atom_style sdph or sphere");
 }
+
+// Paper case C (140 um, 2920 kg/m3) in a dense suspension: with the partially eliminated
+// drag the slip between the phases decays monotonically at the paper's step and also at a
+// step 20 times the drag relaxation time, where explicit drag would diverge.
+TEST(FixFvmGas, StiffDragOfCaseCIsStable)
+{
+  for (double dt : {5e-5, 0.4}) {
+    auto lmp = make_lammps();
+    commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p p p
+region box block 0 0.1 0 0.1 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+create_atoms 1 box
+set_sdph all dmean 140e-6 dvar 0 rho 1460
+set_sdph all mass 0.146
+velocity all set 0.5 0 0
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+fix gas all fvm/gas cells 10 10 rho_s 2920
+fix nve all nve
+fix 2d all enforce2d
+)");
+    commands(lmp.get(), "timestep " + std::to_string(dt));
+    double slip_old = 1e30, first = 0.0;
+    for (int k = 0; k < 10; k++) {
+      commands(lmp.get(), "run 2");
+      const auto a = gather_atoms(lmp.get(), {"vx", "mass"});
+      double p = 0, m = 0;
+      for (const auto &[id, f] : a) {
+        p += f[0] * f[1];
+        m += f[1];
+      }
+      const double ugas = fix_vector(lmp.get(), "gas", 9) / fix_vector(lmp.get(), "gas", 7);
+      const double slip = p / m - ugas;
+      if (k == 0) first = slip;
+      ASSERT_TRUE(std::isfinite(slip));
+      EXPECT_GE(slip, -1e-9) << "dt " << dt << ": the slip overshoots";
+      EXPECT_LE(slip, slip_old + 1e-12) << "dt " << dt << ": the slip grows";
+      slip_old = slip;
+    }
+    std::printf("[ case C ] dt %.0e s: slip %.4e -> %.4e m/s\n", dt, first, slip_old);
+    if (dt > 0.1) { EXPECT_LT(slip_old, 1e-6); }
+  }
+}

@@ -86,9 +86,9 @@ print "${dp}" file dp_${tag}.txt
 )";
   ASSERT_EQ(run_lmp("", dir, "build.in", ""), 0);
   ASSERT_EQ(run_lmp("", dir, "run.in", "-var px 1 -var py 1 -var tag one"), 0);
-  ASSERT_EQ(run_lmp("mpirun -np 4 --oversubscribe", dir, "run.in",
-                    "-var px 2 -var py 2 -var tag four"),
-            0)
+  ASSERT_EQ(
+      run_lmp("mpirun -np 4 --oversubscribe", dir, "run.in", "-var px 2 -var py 2 -var tag four"),
+      0)
       << "mpirun -np 4 failed";
   const auto one = read_dump(dir + "/atoms_one.dump");
   const auto four = read_dump(dir + "/atoms_four.dump");

@@ -1,0 +1,84 @@
+// Particle <-> grid kernels of fix fvm/gas (PHYSICS.md section 8, paper eq. 24).
+#include "sdph_fvm_coupling.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sdph::fvm;
+
+namespace {
+struct Column {
+  Block b;
+  std::array<FaceBc, 6> bc;
+  GasProperties gas;
+  SolverSettings set;
+  SerialExchange ex;
+  Column()
+  {
+    b.dim = 2;
+    b.nglobal[0] = b.n[0] = 8;
+    b.nglobal[1] = b.n[1] = 10;
+    b.h[0] = 0.01;
+    b.h[1] = 0.02;
+    b.periodic[0] = true;
+    bc[face_id(1, 0)].type = Bc::inlet;
+    bc[face_id(1, 1)].type = Bc::outlet;
+  }
+};
+}    // namespace
+
+// Weights of every grid sum to one anywhere in the box, including next to the walls and
+// across the periodic seam: deposition conserves what it spreads.
+TEST(FvmCoupling, WeightsSumToOneEverywhere)
+{
+  Column c;
+  GasSolver s(c.b, c.bc, c.gas, c.set, c.ex);
+  for (double kernel : {0.5, 0.75, 1.0})
+    for (int grid = -1; grid < 2; grid++)
+      for (double x : {0.0, 0.0031, 0.04, 0.0799})
+        for (double y : {0.0, 0.001, 0.05, 0.119, 0.2}) {
+          const double p[3] = {x, y, 0.0};
+          Stencil3 st;
+          ASSERT_TRUE(make_stencil(s, grid, p, kernel, st));
+          std::vector<double> f(s.block.size, 0.0);
+          deposit(s.block, st, 1.0, f);
+          c.ex.add_halo(s.block, f.data());
+          double sum = 0.0;
+          for (double v : f) sum += v;
+          EXPECT_NEAR(sum, 1.0, 1e-14) << "grid " << grid << " at " << x << " " << y;
+        }
+}
+
+// The normalised kernel interpolates a linear field exactly in the interior (B-spline
+// symmetry) and reproduces constants next to walls, where the kernel is truncated.
+TEST(FvmCoupling, InterpolationIsConsistent)
+{
+  Column c;
+  GasSolver s(c.b, c.bc, c.gas, c.set, c.ex);
+  const Block &b = s.block;
+  std::vector<double> lin(b.size, 0.0), one(b.size, 1.0);
+  for (int j = -b.g[1]; j < b.n[1] + b.g[1]; j++)
+    for (int i = -b.g[0]; i < b.n[0] + b.g[0]; i++)
+      lin[b.idx(i, j, 0)] = 3.0 + 2.0 * (j + 0.5) * b.h[1] - 1.0 * (i + 0.5) * b.h[0];
+  const double p[3] = {0.037, 0.093, 0.0};
+  Stencil3 st;
+  ASSERT_TRUE(make_stencil(s, -1, p, 1.0, st));
+  EXPECT_NEAR(interpolate(b, st, lin), 3.0 + 2.0 * p[1] - p[0], 1e-13);
+  const double wall[3] = {0.037, 0.004, 0.0};
+  ASSERT_TRUE(make_stencil(s, 1, wall, 1.0, st));
+  EXPECT_NEAR(interpolate(b, st, one), 1.0, 1e-14);
+  // the inlet face (y = 0) carries a prescribed velocity and is not a coupling node
+  EXPECT_GT(st.ax[1].first + b.lo[1], 0);
+}
+
+// A particle too far outside the stored block is refused, not silently clipped.
+TEST(FvmCoupling, OutsideTheBlockIsRefused)
+{
+  Column c;
+  c.b.n[1] = 5;    // this block owns the lower half only
+  GasSolver s(c.b, c.bc, c.gas, c.set, c.ex);
+  const double far[3] = {0.04, 0.19, 0.0};
+  Stencil3 st;
+  EXPECT_FALSE(make_stencil(s, -1, far, 1.0, st));
+}
