@@ -2,7 +2,7 @@
 // 11.4 mm, a packed bed (alpha_g = 0.45) in the lower 0.5 m held by Gidaspow drag, the
 // distributor at U_mf = 0.08 m/s with a 15 mm central orifice at v_inj = 10 m/s, an outlet
 // on top, gas step 5e-5 s.  Serial, LAMMPS-free.  Prints ms per gas step, SIMPLEC and CG
-// iterations.  Build and run with bench/fvm_gas_step.sh.
+// iterations.  Build and run with bench/fvm_gas_step.sh [steps] [tol] [refine] [multigrid 0/1].
 #include "sdph_drag.h"
 #include "sdph_fvm_solver.h"
 
@@ -16,11 +16,13 @@ int main(int argc, char **argv)
 {
   const int nsteps = argc > 1 ? std::atoi(argv[1]) : 200;
   const double tol = argc > 2 ? std::atof(argv[2]) : 1e-5;
+  const int refine = argc > 3 ? std::atoi(argv[3]) : 1;    // grid refinement factor
+  const bool multigrid = argc > 4 ? std::atoi(argv[4]) != 0 : true;
   Block b;
   b.dim = 2;
-  b.nglobal[0] = b.n[0] = 50;
-  b.nglobal[1] = b.n[1] = 88;
-  b.h[0] = b.h[1] = 0.0114;
+  b.nglobal[0] = b.n[0] = 50 * refine;
+  b.nglobal[1] = b.n[1] = 88 * refine;
+  b.h[0] = b.h[1] = 0.0114 / refine;
   b.finalize();
   std::array<FaceBc, 6> bc;
   bc[face_id(1, 0)].type = Bc::inlet;
@@ -35,6 +37,7 @@ int main(int argc, char **argv)
   gas.gravity[1] = -9.81;
   SolverSettings set;
   set.tolerance = tol;
+  set.multigrid = multigrid;
   SerialExchange ex;
   GasSolver s(b, bc, gas, set, ex);
   const double as = 0.55, d = 285e-6;
@@ -65,8 +68,9 @@ int main(int argc, char **argv)
     outer += r.iterations;
     cg += r.pressure_iterations;
   }
-  std::printf("bubble scene 50x88, tol %.0e, %d gas steps: %.3f ms per gas step, %.2f SIMPLEC "
-              "iterations and %.1f CG iterations per step\n",
-              tol, nsteps, 1e3 * t_solve / nsteps, double(outer) / nsteps, double(cg) / nsteps);
+  std::printf("bubble scene %dx%d, %s, tol %.0e, %d gas steps: %.3f ms per gas step, %.2f "
+              "SIMPLEC iterations and %.1f CG iterations per step\n",
+              b.n[0], b.n[1], multigrid ? "multigrid-CG" : "Jacobi-CG", tol, nsteps,
+              1e3 * t_solve / nsteps, double(outer) / nsteps, double(cg) / nsteps);
   return 0;
 }

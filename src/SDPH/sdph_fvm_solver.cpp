@@ -334,6 +334,140 @@ namespace fvm {
     return res;
   }
 
+  void GasSolver::apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
+                           std::vector<double> &x, std::vector<double> &y)
+  {
+    ex.fill_halo(b, x.data());
+    for (std::size_t c = 0; c < b.size; c++) {
+      if (!mask[c]) continue;
+      double v = s.ap[c] * x[c];
+      for (int e = 0; e < b.dim; e++) {
+        const int se = b.stride[e];
+        v -= s.an[2 * e][c] * x[c - se] + s.an[2 * e + 1][c] * x[c + se];
+      }
+      y[c] = v;
+    }
+  }
+
+  void GasSolver::build_hierarchy()
+  {
+    mg.clear();
+    Level L0;
+    L0.b = block;
+    L0.mask = owned_cells;
+    L0.z.assign(block.size, 0.0);
+    L0.r.assign(block.size, 0.0);
+    L0.t.assign(block.size, 0.0);
+    mg.push_back(L0);
+    for (int level = 0; level < 16; level++) {
+      const Block fb = mg.back().b;
+      Level C;
+      C.b = fb;
+      bool any = false;
+      for (int d = 0; d < fb.dim; d++) {
+        // every rank must be able to halve this axis and keep >= 3 cells (the ghost width)
+        const bool can = ex.max(fb.n[d] >= 6 ? 0.0 : 1.0) == 0.0;
+        C.coarsened[d] = can;
+        if (can) {
+          any = true;
+          C.b.n[d] = (fb.n[d] + 1) / 2;
+        }
+        // keep the edge flags (at_low / at_high) that the halo exchange relies on
+        C.b.lo[d] = fb.at_low(d) ? 0 : 1;
+        C.b.nglobal[d] = C.b.lo[d] + C.b.n[d] + (fb.at_high(d) ? 0 : 1);
+      }
+      if (!any) break;
+      C.b.finalize();
+      const std::size_t n = C.b.size;
+      C.mask.assign(n, 0);
+      C.parent.assign(fb.size, 0);
+      for (int k = 0; k < fb.n[2]; k++)
+        for (int j = 0; j < fb.n[1]; j++)
+          for (int i = 0; i < fb.n[0]; i++) {
+            const int ic = C.coarsened[0] ? i / 2 : i, jc = C.coarsened[1] ? j / 2 : j,
+                      kc = C.coarsened[2] ? k / 2 : k;
+            C.parent[fb.idx(i, j, k)] = C.b.idx(ic, jc, kc);
+            C.mask[C.b.idx(ic, jc, kc)] = 1;
+          }
+      C.A.ap.assign(n, 0.0);
+      for (auto &a : C.A.an) a.assign(n, 0.0);
+      C.z.assign(n, 0.0);
+      C.r.assign(n, 0.0);
+      C.t.assign(n, 0.0);
+      mg.push_back(C);
+    }
+  }
+
+  // Galerkin coarse operators P^T A P with piecewise-constant P on box aggregates: the coarse
+  // diagonal is the sum of the fine diagonals minus the couplings inside the aggregate, the
+  // coarse neighbour coefficient the sum of the fine couplings across the aggregate face.
+  void GasSolver::coarse_operators()
+  {
+    mg[0].A = pc;
+    for (std::size_t l = 1; l < mg.size(); l++) {
+      Level &F = mg[l - 1], &C = mg[l];
+      std::fill(C.A.ap.begin(), C.A.ap.end(), 0.0);
+      for (auto &a : C.A.an) std::fill(a.begin(), a.end(), 0.0);
+      const Block &fb = F.b;
+      for (int k = 0; k < fb.n[2]; k++)
+        for (int j = 0; j < fb.n[1]; j++)
+          for (int i = 0; i < fb.n[0]; i++) {
+            const std::size_t c = fb.idx(i, j, k), P = C.parent[c];
+            const int ijk[3] = {i, j, k};
+            C.A.ap[P] += F.A.ap[c];
+            for (int e = 0; e < fb.dim; e++)
+              for (int s = 0; s < 2; s++) {
+                const double a = F.A.an[2 * e + s][c];
+                if (a == 0.0) continue;
+                const int nb = ijk[e] + (s == 1 ? 1 : -1);
+                const bool inside =
+                    C.coarsened[e] && nb >= 0 && nb < fb.n[e] && nb / 2 == ijk[e] / 2;
+                if (inside)
+                  C.A.ap[P] -= a;
+                else
+                  C.A.an[2 * e + s][P] += a;
+              }
+          }
+      for (std::size_t c = 0; c < C.b.size; c++)
+        if (C.mask[c] && C.A.ap[c] <= 0.0) C.A.ap[c] = 1.0;    // isolated (all-Neumann) block
+    }
+  }
+
+  void GasSolver::smooth(Level &L, int sweeps, bool zero_start)
+  {
+    const double omega = 0.8;
+    for (int it = 0; it < sweeps; it++) {
+      if (zero_start && it == 0) {
+        for (std::size_t c = 0; c < L.b.size; c++)
+          L.z[c] = L.mask[c] ? omega * L.r[c] / L.A.ap[c] : 0.0;
+        continue;
+      }
+      apply_on(L.b, L.A, L.mask, L.z, L.t);
+      for (std::size_t c = 0; c < L.b.size; c++)
+        if (L.mask[c]) L.z[c] += omega * (L.r[c] - L.t[c]) / L.A.ap[c];
+    }
+  }
+
+  // symmetric V-cycle: z_l ~ A_l^-1 r_l (zero start)
+  void GasSolver::vcycle(std::size_t l)
+  {
+    Level &L = mg[l];
+    if (l + 1 == mg.size()) {
+      smooth(L, 24, true);
+      return;
+    }
+    smooth(L, 2, true);
+    apply_on(L.b, L.A, L.mask, L.z, L.t);
+    Level &C = mg[l + 1];
+    std::fill(C.r.begin(), C.r.end(), 0.0);
+    for (std::size_t c = 0; c < L.b.size; c++)
+      if (L.mask[c]) C.r[C.parent[c]] += L.r[c] - L.t[c];
+    vcycle(l + 1);
+    for (std::size_t c = 0; c < L.b.size; c++)
+      if (L.mask[c]) L.z[c] += C.z[C.parent[c]];
+    smooth(L, 2, false);
+  }
+
   void GasSolver::apply(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
                         std::vector<double> &y)
   {
@@ -435,10 +569,27 @@ namespace fvm {
     const double r0n = std::sqrt(dot(kr, kr, mask));
     const double target = std::max(rtol * r0n, atol);
     if (r0n <= target) return 0;
-    for (std::size_t c = 0; c < n; c++) {
-      kz[c] = mask[c] ? kr[c] / s.ap[c] : 0.0;
-      kp[c] = kz[c];
-    }
+    const bool use_mg = settings.multigrid && &s == &pc && !mg.empty();
+    if (use_mg) coarse_operators();
+    auto precondition = [&]() {
+      if (use_mg) {
+        mg[0].r = kr;
+        vcycle(0);
+        for (std::size_t c = 0; c < n; c++) kz[c] = mask[c] ? mg[0].z[c] : 0.0;
+        if (singular) {    // keep the correction in the range of the operator
+          double mean = 0.0;
+          for (std::size_t c = 0; c < n; c++)
+            if (mask[c]) mean += kz[c];
+          mean = ex.sum(mean) / ncell;
+          for (std::size_t c = 0; c < n; c++)
+            if (mask[c]) kz[c] -= mean;
+        }
+      } else {
+        for (std::size_t c = 0; c < n; c++) kz[c] = mask[c] ? kr[c] / s.ap[c] : 0.0;
+      }
+    };
+    precondition();
+    for (std::size_t c = 0; c < n; c++) kp[c] = kz[c];
     double rz = dot(kr, kz, mask);
     int it = 0;
     for (it = 1; it <= maxit; it++) {
@@ -452,7 +603,7 @@ namespace fvm {
           kr[c] -= a * kv[c];
         }
       if (std::sqrt(dot(kr, kr, mask)) <= target) break;
-      for (std::size_t c = 0; c < n; c++) kz[c] = mask[c] ? kr[c] / s.ap[c] : 0.0;
+      precondition();
       const double rz_new = dot(kr, kz, mask);
       const double beta = rz_new / rz;
       rz = rz_new;
@@ -557,6 +708,7 @@ namespace fvm {
 
   StepReport GasSolver::step(double dt)
   {
+    if (settings.multigrid && mg.empty()) build_hierarchy();
     StepReport rep;
     const Block &b = block;
     for (int d = 0; d < b.dim; d++) u_old[d] = u[d];

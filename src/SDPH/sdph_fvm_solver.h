@@ -38,6 +38,7 @@ namespace fvm {
     double momentum_rtol = 1e-4;    // momentum solves per outer iteration, relative residual
     int max_momentum_iterations = 200;
     bool second_order = true;    // TVD deferred correction (false: pure upwind)
+    bool multigrid = true;       // aggregation multigrid V-cycle as the CG preconditioner
   };
 
   struct StepReport {
@@ -112,6 +113,25 @@ namespace fvm {
     double dot(const std::vector<double> &a, const std::vector<double> &b,
                const std::vector<char> &mask);
     double pressure_correction(double dt, int &iterations);
+
+    // Pressure-correction preconditioner: unsmoothed-aggregation multigrid on the block
+    // structure (2 cells per aggregate along each axis that every rank can halve, Galerkin
+    // coarse operators, weighted-Jacobi smoothing), one symmetric V-cycle per CG iteration.
+    struct Level {
+      Block b;
+      std::vector<char> mask;
+      Stencil A;
+      std::vector<double> z, r, t;
+      std::vector<std::size_t> parent;    // finer level's storage index -> this level's
+      bool coarsened[3] = {false, false, false};
+    };
+    std::vector<Level> mg;    // mg[0]: the pressure grid itself (coefficients copied from pc)
+    void build_hierarchy();
+    void coarse_operators();
+    void smooth(Level &L, int sweeps, bool zero_start);
+    void vcycle(std::size_t l);
+    void apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
+                  std::vector<double> &x, std::vector<double> &y);
   };
 
 }    // namespace fvm
