@@ -496,7 +496,7 @@ void FixFVMGas::create_grid()
     if (bc_type[f] == static_cast<int>(Bc::outlet)) p0 = bc_pressure[f];
   std::fill(solver->p.begin(), solver->p.end(), p0);
   work_s.assign(solver->block.size, 0.0);
-  update_inlets();
+  update_inlets(true);    // variables are evaluated on the gas steps (they may not exist yet)
 }
 
 void FixFVMGas::init()
@@ -524,10 +524,10 @@ void FixFVMGas::init()
     }
 }
 
-void FixFVMGas::update_inlets()
+void FixFVMGas::update_inlets(bool constants_only)
 {
   auto value = [&](const VelocitySpec &v) {
-    if (v.variable.empty()) return v.value;
+    if (v.variable.empty() || constants_only) return v.value;
     const int iv = input->variable->find(v.variable.c_str());
     if (iv < 0) error->all(FLERR, "fix fvm/gas: variable {} does not exist", v.variable);
     return input->variable->compute_equal(iv);

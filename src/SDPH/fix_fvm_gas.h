@@ -109,7 +109,7 @@ class FixFVMGas : public Fix {
   static constexpr int kStored = 4;
 
   void create_grid();
-  void update_inlets();
+  void update_inlets(bool constants_only = false);
   void couple(bool allow_solve);
   double particle_rho_s(int i, const double *rho_s_type) const;
   void check_finite(const char *where);

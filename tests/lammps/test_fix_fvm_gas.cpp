@@ -411,3 +411,63 @@ fix 2d all enforce2d
     if (dt > 0.1) { EXPECT_LT(slip_old, 1e-6); }
   }
 }
+
+// CFD-DEM: GRANULAR spheres (pair gran/hooke/history + fix wall/gran) with fix fvm/gas is a
+// working setup: below U_mf (about 0.5 m/s for these 1 mm glass spheres) the settled bed
+// stays on the distributor, the gas carries part of its weight, and no mass is lost.
+TEST(FixFvmGas, CfdDemBedBelowMinimumFluidisation)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), R"(
+units si
+atom_style sphere
+atom_modify map array
+boundary p p f
+region box block 0 0.006 0 0.006 0 0.04
+create_box 1 box
+lattice sc 0.0012
+region fill block 0 0.006 0 0.006 0.0005 0.012 units box
+create_atoms 1 region fill
+set type 1 diameter 0.001 density 2500
+velocity all create 1e-3 4928 loop geom
+pair_style gran/hooke/history 100 NULL 20 NULL 0.5 0
+pair_coeff * *
+neighbor 0.0002 bin
+comm_modify vel yes
+fix g all gravity 9.81 vector 0 0 -1
+fix floor all wall/gran hooke/history 100 NULL 20 NULL 0.5 0 zplane 0 0.04
+fix nve all nve/sphere
+timestep 1.5e-5
+variable U equal 0.0
+fix gas all fvm/gas cells 3 3 20 every 10 gravity 0 0 -9.81 bc zlo inlet v_U bc zhi outlet 0 dp 0.0015 0.02
+compute zavg all reduce ave z
+variable zavg equal c_zavg
+thermo_style custom step v_zavg
+run 4000
+variable U equal 0.2
+run 3000
+)");
+  const auto atoms = gather_atoms(lmp.get(), {"mass", "z"});
+  double weight = 0.0, z0 = 0.0;
+  for (const auto &[id, f] : atoms) {
+    weight += f[0] * 9.81;
+    z0 += f[1] / atoms.size();
+  }
+  double force = 0.0, dp = 0.0, z1 = 0.0;
+  const int samples = 5;
+  for (int k = 0; k < samples; k++) {
+    commands(lmp.get(), "run 200");
+    force += fix_vector(lmp.get(), "gas", 14) / samples;
+    dp += fix_vector(lmp.get(), "gas", 0) / samples;
+    EXPECT_LT(std::fabs(fix_vector(lmp.get(), "gas", 3)), 1e-8);
+  }
+  for (const auto &[id, f] : gather_atoms(lmp.get(), {"z"})) z1 += f[0] / atoms.size();
+  std::printf("[ cfd-dem ] %zu spheres of 1 mm, weight %.4e N: at U = 0.2 m/s coupling force "
+              "%.4e N, dp %.2f Pa, mean height %.5f -> %.5f m\n",
+              atoms.size(), weight, force, dp, z0, z1);
+  EXPECT_EQ(atoms.size(), 250u);
+  EXPECT_GT(force, 0.1 * weight);
+  EXPECT_LT(force, 0.9 * weight);
+  EXPECT_GT(dp, 0.0);
+  EXPECT_NEAR(z1, z0, 0.1 * z0) << "the bed must stay on the distributor below U_mf";
+}

@@ -182,3 +182,79 @@ TEST(FvmSolver, FixedPackedBedPressureDropMatchesErgun)
     EXPECT_NEAR(dpdl / ergun, 1.0, 0.02) << "U " << U;
   }
 }
+
+// The same checks in 3-D, with the walls and the inlet on the z faces (third axis of the
+// stencils and halos): plane Poiseuille between z walls, periodic in x and y, and the fixed
+// packed bed with inlet zlo / outlet zhi.
+TEST(FvmSolver, ThreeDimensionalPoiseuilleAndPackedBed)
+{
+  {
+    const int nz = 16;
+    Block b;
+    b.dim = 3;
+    b.nglobal[0] = b.n[0] = 4;
+    b.nglobal[1] = b.n[1] = 3;
+    b.nglobal[2] = b.n[2] = nz;
+    b.h[0] = b.h[1] = 0.25;
+    b.h[2] = 1.0 / nz;
+    b.periodic[0] = b.periodic[1] = true;
+    std::array<FaceBc, 6> bc;
+    GasProperties gas;
+    gas.rho = 1.0;
+    gas.mu = 0.1;
+    gas.gravity[0] = 0.8;
+    SolverSettings set;
+    set.tolerance = 1e-9;
+    set.momentum_rtol = 1e-12;
+    set.max_iterations = 400;
+    SerialExchange ex;
+    GasSolver s(b, bc, gas, set, ex);
+    EXPECT_TRUE(s.step(1e6).converged);
+    double err = 0.0;
+    for (int k = 0; k < nz; k++) {
+      const double z = (k + 0.5) / nz;
+      err = std::max(err, std::fabs(s.u[0][s.block.idx(2, 1, k)] - 0.8 * z * (1 - z) / 0.2));
+    }
+    EXPECT_LT(err, 0.01 * 1.0) << "max error relative to u_max = 1";
+    EXPECT_NEAR(err, 1.0 / (nz * nz), 0.2 / (nz * nz)) << "second-order error h^2 of the 2-D run";
+  }
+  {
+    const double d = 285e-6, alpha_s = 0.55, alpha_g = 1.0 - alpha_s, U = 0.06;
+    Block b;
+    b.dim = 3;
+    b.nglobal[0] = b.n[0] = 3;
+    b.nglobal[1] = b.n[1] = 4;
+    b.nglobal[2] = b.n[2] = 16;
+    b.h[0] = b.h[1] = b.h[2] = 0.01;
+    b.periodic[0] = b.periodic[1] = true;
+    b.finalize();
+    std::array<FaceBc, 6> bc;
+    bc[face_id(2, 0)].type = Bc::inlet;
+    bc[face_id(2, 0)].velocity = U;
+    bc[face_id(2, 1)].type = Bc::outlet;
+    GasProperties gas;
+    SolverSettings set;
+    set.tolerance = 1e-9;
+    SerialExchange ex;
+    GasSolver s(b, bc, gas, set, ex);
+    std::fill(s.alpha.begin(), s.alpha.end(), alpha_g);
+    s.alpha_old = s.alpha;
+    for (int dd = 0; dd < 3; dd++) {
+      std::fill(s.alpha_face[dd].begin(), s.alpha_face[dd].end(), alpha_g);
+      s.alpha_face_old[dd] = s.alpha_face[dd];
+    }
+    sdph::GasTransport tr;
+    for (int n = 0; n < 30; n++) {
+      for (int dd = 0; dd < 3; dd++)
+        for (std::size_t c = 0; c < b.size; c++)
+          s.drag_k[dd][c] = sdph::beta_gidaspow(alpha_s, d, s.u[dd][c], tr) * b.cell_volume();
+      const StepReport r = s.step(1e-2);
+      EXPECT_LT(std::fabs((r.mass_in - r.mass_out) - (r.inventory_after - r.inventory_before)),
+                1e-8 * r.inventory_after);
+    }
+    const double dpdl = (s.p[s.block.idx(1, 2, 4)] - s.p[s.block.idx(1, 2, 12)]) / (8 * b.h[2]);
+    const double ergun = 150.0 * alpha_s * alpha_s * gas.mu * U / (std::pow(alpha_g, 3) * d * d) +
+        1.75 * gas.rho * alpha_s * U * U / (std::pow(alpha_g, 3) * d);
+    EXPECT_NEAR(dpdl / ergun, 1.0, 0.02);
+  }
+}
