@@ -623,7 +623,7 @@ void FixFVMGas::couple(bool allow_solve)
     pcs.push_back(pc);
   }
 
-  // 1. solids volume fraction at cells and faces
+  // 1. solids volume fraction at the cells
   const double vcell = b.cell_volume();
   auto deposit_fraction = [&](int grid, std::vector<double> &target) {
     std::fill(work_s.begin(), work_s.end(), 0.0);
@@ -648,7 +648,20 @@ void FixFVMGas::couple(bool allow_solve)
     return clamped;
   };
   int clamped = deposit_fraction(-1, s.alpha);
-  for (int d = 0; d < dim; d++) deposit_fraction(d, s.alpha_face[d]);
+  s.update_ghosts();
+  // face fractions: the mean of the two cells (a deposit straight onto the faces would pile
+  // the solids of the half cell next to a wall or inlet onto the first interior face)
+  for (int d = 0; d < dim; d++) {
+    const int sd = b.stride[d];
+    int hi[3] = {b.n[0], b.n[1], b.n[2]};
+    hi[d] = b.face_end(d);
+    for (int k = 0; k < hi[2]; k++)
+      for (int j = 0; j < hi[1]; j++)
+        for (int i = 0; i < hi[0]; i++) {
+          const std::size_t c = b.idx(i, j, k);
+          s.alpha_face[d][c] = 0.5 * (s.alpha[c] + s.alpha[c - sd]);
+        }
+  }
   if (!have_state) {
     s.alpha_old = s.alpha;
     for (int d = 0; d < dim; d++) s.alpha_face_old[d] = s.alpha_face[d];
@@ -722,12 +735,44 @@ void FixFVMGas::couple(bool allow_solve)
     std::vector<double> &g = gp[d];
     for (std::size_t c = static_cast<std::size_t>(sd); c < b.size; c++)
       g[c] = (s.p[c] - s.p[c - sd]) / b.h[d];
+    // wall and inlet faces carry no momentum equation: extend the first interior gradient
+    if (!b.periodic[d])
+      for (int side = 0; side < 2; side++) {
+        if ((side == 0 && !b.at_low(d)) || (side == 1 && !b.at_high(d))) continue;
+        if (bc_type[2 * d + side] == static_cast<int>(Bc::outlet)) continue;
+        int lo[3], hi[3];
+        for (int e = 0; e < 3; e++) {
+          lo[e] = -b.g[e];
+          hi[e] = b.n[e] + b.g[e];
+        }
+        lo[d] = side == 0 ? 0 : b.n[d];
+        hi[d] = lo[d] + 1;
+        for (int k = lo[2]; k < hi[2]; k++)
+          for (int j = lo[1]; j < hi[1]; j++)
+            for (int i = lo[0]; i < hi[0]; i++) {
+              const std::size_t c = b.idx(i, j, k);
+              g[c] = side == 0 ? g[c + sd] : g[c - sd];
+            }
+      }
   }
+  // pressure-force weights: the mean of the two cells' weights at each face (consistent
+  // with the face fractions above, so that the pressure forces on gas and solids sum to
+  // -grad P over the box)
+  auto pressure_stencil = [&](const sdph::fvm::Stencil3 &cell, int d) {
+    sdph::fvm::Stencil3 st = cell;
+    const sdph::fvm::AxisWeights &a = cell.ax[d];
+    sdph::fvm::AxisWeights &w = st.ax[d];
+    w.first = a.first;
+    w.count = a.count + 1;
+    for (int k = 0; k < w.count; k++)
+      w.w[k] = 0.5 * ((k > 0 ? a.w[k - 1] : 0.0) + (k < a.count ? a.w[k] : 0.0));
+    return st;
+  };
   for (const auto &pc : pcs) {
     const int i = pc.i;
     for (int d = 0; d < dim; d++) {
       const double ug = sdph::fvm::interpolate(b, pc.face[d], s.u[d]);
-      const double gradp = sdph::fvm::interpolate(b, pc.face[d], gp[d]);
+      const double gradp = sdph::fvm::interpolate(b, pressure_stencil(pc.cell, d), gp[d]);
       const double fd = pc.k * (ug - pc.vstar[d]) - pc.vs * gradp;
       if (!std::isfinite(fd))
         error->one(FLERR, "fix fvm/gas: non-finite coupling force on atom {} at step {}",
