@@ -141,7 +141,7 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     rho_g(1.225), mu_g(1.7895e-5), tolerance(1e-5), max_iterations(200), relax(0.9),
     have_state(false), last_gas_step(-1), mass_in_total(0), mass_out_total(0), last_imbalance(0),
     last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
-    stored(nullptr), last_force_step(-1)
+    stored(nullptr), last_force_step(-1), natoms_at_force(-1)
 {
   const std::string cmd = "fix fvm/gas";
   restart_global = 1;
@@ -381,6 +381,11 @@ void FixFVMGas::grow_arrays(int nmax)
   memory->grow(stored, nmax, kStored, "fvm/gas:stored");
 }
 
+void FixFVMGas::set_arrays(int i)
+{
+  for (int k = 0; k < kStored; k++) stored[i][k] = 0.0;
+}
+
 void FixFVMGas::copy_arrays(int i, int j, int)
 {
   for (int k = 0; k < kStored; k++) stored[j][k] = stored[i][k];
@@ -541,7 +546,8 @@ void FixFVMGas::update_inlets(bool constants_only)
 
 void FixFVMGas::setup(int)
 {
-  if (last_force_step == update->ntimestep) {
+  // atoms added or deleted since (create_atoms, delete_atoms) have no stored force: recompute
+  if (last_force_step == update->ntimestep && natoms_at_force == atom->natoms) {
     double **f = atom->f;
     auto *avec = mode == Mode::sdph ? dynamic_cast<AtomVecSDPH *>(atom->avec) : nullptr;
     double fsum[3] = {0.0, 0.0, 0.0};
@@ -790,6 +796,7 @@ void FixFVMGas::couple(bool allow_solve)
     }
   }
   last_force_step = step;
+  natoms_at_force = atom->natoms;
   MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
 
   if (allow_solve && vtk_every > 0 && step % vtk_every == 0) write_vtk();
@@ -967,7 +974,7 @@ std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s)
   }
   return r;
 }
-constexpr int kHeader = 13;
+constexpr int kHeader = 14;
 }    // namespace
 
 void FixFVMGas::write_restart(FILE *fp)
@@ -1015,6 +1022,7 @@ void FixFVMGas::write_restart(FILE *fp)
     list[10] = last_res_u;
     list[11] = last_res_c;
     list[12] = static_cast<double>(last_force_step);
+    list[13] = static_cast<double>(natoms_at_force);
     for (std::size_t m = 0; m + 1 < all.size(); m += 2)
       list[kHeader + static_cast<std::size_t>(all[m])] = all[m + 1];
     const int size = static_cast<int>(list.size() * sizeof(double));
@@ -1041,6 +1049,7 @@ void FixFVMGas::restart(char *buf)
   last_res_u = list[10];
   last_res_c = list[11];
   last_force_step = static_cast<bigint>(list[12]);
+  natoms_at_force = static_cast<bigint>(list[13]);
   const int G[3] = {b.nglobal[0] + 1, b.nglobal[1] + 1, b.dim == 3 ? b.nglobal[2] + 1 : 1};
   const std::size_t gsize = static_cast<std::size_t>(G[0]) * G[1] * G[2];
   for (std::size_t q = 0; q < fields.size(); q++) {

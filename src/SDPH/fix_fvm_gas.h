@@ -44,6 +44,7 @@ class FixFVMGas : public Fix {
   double memory_usage() override;
   void grow_arrays(int) override;
   void copy_arrays(int, int, int) override;
+  void set_arrays(int) override;
   int pack_exchange(int, double *) override;
   int unpack_exchange(int, double *) override;
   int pack_restart(int, double *) override;
@@ -106,6 +107,7 @@ class FixFVMGas : public Fix {
   // exactly like unbroken ones.
   double **stored;
   bigint last_force_step;
+  bigint natoms_at_force;    // atom count when the forces were stored
   static constexpr int kStored = 4;
 
   void create_grid();
