@@ -538,10 +538,20 @@ void FixFVMGas::update_inlets(bool constants_only)
     return input->variable->compute_equal(iv);
   };
   for (int f = 0; f < 6; f++)
-    if (bc_type[f] == static_cast<int>(Bc::inlet)) solver->bc[f].velocity = value(bc_velocity[f]);
+    if (bc_type[f] == static_cast<int>(Bc::inlet)) {
+      solver->bc[f].velocity = value(bc_velocity[f]);
+      if (!std::isfinite(solver->bc[f].velocity))
+        error->all(FLERR, "fix fvm/gas: bc {} inlet: velocity {} is not finite", face_names[f],
+                   bc_velocity[f].variable.empty() ? "value" : "v_" + bc_velocity[f].variable);
+    }
   std::vector<int> count(6, 0);
-  for (const auto &p : patches)
-    solver->bc[p.face].patches[count[p.face]++].velocity = value(p.velocity);
+  for (const auto &p : patches) {
+    const double v = value(p.velocity);
+    if (!std::isfinite(v))
+      error->all(FLERR, "fix fvm/gas: patch on {}: velocity {} is not finite", face_names[p.face],
+                 p.velocity.variable.empty() ? "value" : "v_" + p.velocity.variable);
+    solver->bc[p.face].patches[count[p.face]++].velocity = v;
+  }
 }
 
 void FixFVMGas::setup(int)

@@ -357,6 +357,16 @@ create_atoms 1 single 0.05 0.05 0
       "fix fvm/gas: every rank needs at least 3 cells");
   has(error_of(box + "fix gas all fvm/gas cells 10 20\nrun 0"),
       "fix fvm/gas: atom_style sdph needs rho_s");
+  // non-finite values stop the run with an error naming where
+  has(error_of(box +
+               "set_sdph all dmean 285e-6 rho 1500 mass 0.01\nvariable U equal 1e308*10\n"
+               "fix gas all fvm/gas cells 10 20 rho_s 3000 bc ylo inlet v_U\nrun 1"),
+      "fix fvm/gas: bc ylo inlet: velocity v_U is not finite");
+  has(error_of(box +
+               "set_sdph all dmean 285e-6 rho 1500 mass 0.01\n"
+               "variable vx atom 0*(1e308*10)\nvelocity all set v_vx 0 0\n"
+               "fix gas all fvm/gas cells 10 20 rho_s 3000\nfix nve all nve\nrun 1"),
+      "fix fvm/gas: non-finite");
   has(error_of("units si\natom_style atomic\nregion b block 0 1 0 1 0 1\ncreate_box 1 b\n"
                "fix gas all fvm/gas cells 4 4 4"),
       "fix fvm/gas: the group must be atom_style sdph or sphere");
