@@ -603,9 +603,10 @@ void FixFVMGas::couple(bool allow_solve)
   const double dt = update->dt;
   const bigint step = update->ntimestep;
   const bool gas_step = allow_solve && (step % nevery == 0);
-  // on a gas step (and in the setup right after one, e.g. after read_restart) the drag
-  // coefficient comes from the gas velocity before that solve
-  const bool use_old = gas_step || (have_state && last_gas_step == step);
+  // the drag coefficient comes from the gas velocity before this step's solve: the current
+  // field on a gas step; in a setup right after a gas step of the same time step (when no
+  // stored forces can be re-applied) the field saved before that solve
+  const bool use_old = !gas_step && have_state && last_gas_step == step;
 
   const double *rho_s_type = nullptr;
   if (mode == Mode::sdph && rho_s_keyword <= 0.0) {
