@@ -2,10 +2,14 @@
 // against Ergun, the gas mass balance, restart, VTK output and bad input.
 #include "lammps_fixture.h"
 
+#include "atom.h"
+#include "atom_vec_sdph.h"
 #include "fix.h"
 #include "lammps.h"
 #include "modify.h"
 #include "update.h"
+
+#include "sdph_drag.h"
 
 #include <gtest/gtest.h>
 
@@ -480,4 +484,45 @@ run 3000
   EXPECT_LT(force, 0.9 * weight);
   EXPECT_GT(dp, 0.0);
   EXPECT_NEAR(z1, z0, 0.1 * z0) << "the bed must stay on the distributor below U_mf";
+}
+
+// The drag fluctuation phi_gs = -3 beta Theta (T1-24) reaches the theta equation as
+// dtheta += (2/3) phi_gs / rho.  One parcel per cell on a periodic lattice deposits a
+// uniform alpha_s = V_s / V_cell, so beta is known exactly; with dvar > 0 it is the
+// quadrature average over the diameters.
+TEST(FixFvmGas, DragFluctuationEntersTheThetaRate)
+{
+  for (double dvar : {0.0, 9e-10}) {
+    auto lmp = make_lammps();
+    commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p p p
+region box block 0 0.05 0 0.05 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+create_atoms 1 box
+set_sdph all dmean 200e-6 rho 750 mass 0.075 theta 1e-3
+pair_style zero 0.01
+pair_coeff * *
+timestep 1e-4
+fix gas all fvm/gas cells 5 5 rho_s 2500
+)");
+    char line[64];
+    std::snprintf(line, sizeof(line), "set_sdph all dvar %.17g\nrun 0", dvar);
+    commands(lmp.get(), line);
+    auto *avec = dynamic_cast<LAMMPS_NS::AtomVecSDPH *>(lmp->atom->avec);
+    ASSERT_NE(avec, nullptr);
+    const double alpha_s = 0.075 / 2500 / 1e-4;    // 0.3
+    sdph::GasTransport gas;
+    const double beta = sdph::beta_group(alpha_s, 200e-6, dvar, 0.0, 2, gas);
+    const double expected = -2.0 * beta * 1e-3 / 750;
+    ASSERT_EQ(lmp->atom->nlocal, 25);
+    for (int i = 0; i < lmp->atom->nlocal; i++)
+      EXPECT_NEAR(avec->dtheta[i] / expected, 1.0, 1e-9) << "dvar " << dvar << " atom " << i;
+    std::printf("[ phi_gs ] dvar %.1e: dtheta %.6e m2/s3, expected %.6e\n", dvar, avec->dtheta[0],
+                expected);
+  }
 }
