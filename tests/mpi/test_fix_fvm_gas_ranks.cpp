@@ -105,3 +105,66 @@ TEST(FixFvmGasRanks, SplitAcrossTheJetMatchesOneRank)
 {
   compare("x", "processors 2 1 1\n");
 }
+
+// 3-D: the grid split along z (the inlet/outlet axis) with a square orifice patch.
+TEST(FixFvmGasRanks, ThreeDimensionalSplitAlongZMatchesOneRank)
+{
+  ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
+  const std::string dir = scratch_dir("fvm_ranks_3d");
+  const std::string data = dir + "/bed3.data";
+  {
+    auto builder = make_lammps(MPI_COMM_SELF);
+    commands(builder.get(), R"(
+units si
+atom_style sdph
+atom_modify map array
+boundary p p f
+region box block 0 0.06 0 0.06 0 0.12
+create_box 1 box
+lattice sc 0.01
+region bed block 0.005 0.055 0.005 0.055 0.005 0.05 units box
+create_atoms 1 region bed
+variable vx atom 0.05*sin(5*id)
+set_sdph all dmean 285e-6 dvar 1e-10 rho 1500 mass 0.0008 theta 1e-4
+velocity all set v_vx 0.0 0
+)");
+    if (world_rank() == 0) commands(builder.get(), "write_data " + data);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  const std::string run = R"(
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+fix g all gravity 9.81 vector 0 0 -1
+variable vin equal 0.3+(step>10)*2.0
+fix gas all fvm/gas cells 6 6 12 rho_s 3060 tol 1e-10 iterations 1000 gravity 0 0 -9.81 bc zlo inlet 0.3 bc zhi outlet 0 patch zlo 0.02 0.04 0.02 0.04 v_vin dp 0.01 0.05
+fix nve all nve
+run 30
+)";
+  auto read = [&](const std::string &p) {
+    return "units si\natom_style sdph\natom_modify map array\nboundary p p f\n" + p + "read_data " +
+        data + "\n";
+  };
+  auto serial = make_lammps(MPI_COMM_SELF);
+  commands(serial.get(), read("") + run);
+  auto parallel = make_lammps(MPI_COMM_WORLD);
+  commands(parallel.get(), read("processors 1 1 2\n") + run);
+  const std::vector<std::string> f = {"vx", "vy", "vz"};
+  const auto one = gather_atoms(serial.get(), f);
+  const auto two = gather_atoms(parallel.get(), f);
+  ASSERT_EQ(one.size(), 125u);
+  ASSERT_EQ(two.size(), one.size());
+  double vmax = 0.0, worst = 0.0;
+  for (const auto &[id, v] : one)
+    vmax = std::max(vmax, std::fabs(v[0]) + std::fabs(v[1]) + std::fabs(v[2]));
+  for (const auto &[id, v] : one)
+    for (int k = 0; k < 3; k++) worst = std::max(worst, std::fabs(two.at(id)[k] - v[k]) / vmax);
+  const double dp1 = fix_vector(serial.get(), 0), dp2 = fix_vector(parallel.get(), 0);
+  if (world_rank() == 0)
+    std::printf("[ ranks 3-D z ] max velocity difference / max velocity %.3e, dp %.6f vs %.6f Pa\n",
+                worst, dp1, dp2);
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_NEAR(dp2, dp1, 1e-8 * std::fabs(dp1));
+  EXPECT_GT(std::fabs(dp1), 1.0);
+}
