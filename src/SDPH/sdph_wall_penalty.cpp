@@ -49,22 +49,6 @@ namespace wall_penalty {
 
   }    // namespace
 
-  double cubic_spline_shape(double q)
-  {
-    if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
-    if (q < 2.0) {
-      const double t = 2.0 - q;
-      return 0.25 * t * t * t;
-    }
-    return 0.0;
-  }
-
-  double cubic_spline_norm(double h, int dimension)
-  {
-    if (dimension == 2) return 10.0 / (7.0 * pi * h * h);
-    return 1.0 / (pi * h * h * h);
-  }
-
   double plane_integral_3d(double a)
   {
     a = std::fabs(a);

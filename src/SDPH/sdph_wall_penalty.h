@@ -17,13 +17,8 @@
 namespace sdph {
 namespace wall_penalty {
 
-  // Cubic B-spline of Monaghan (2005) in the variable q = r/h (support q < 2), without its
-  // normalisation: w(q) = 1 - 3/2 q^2 + 3/4 q^3 (q < 1), (2 - q)^3 / 4 (1 <= q < 2), 0 beyond.
-  double cubic_spline_shape(double q);
-
-  // Its normalisation sigma_D (PHYSICS.md section 2): 10/(7 pi h^2) in 2-D, 1/(pi h^3) in 3-D,
-  // so W(r) = sigma_D w(r/h).
-  double cubic_spline_norm(double h, int dimension);
+  // The kernel is the cubic B-spline of sdph_kernel.h, W(r) = sigma_D w(r/h) with
+  // w(q) = 1 - 3/2 q^2 + 3/4 q^3 (q < 1), (2 - q)^3 / 4 (1 <= q < 2), 0 beyond.
 
   // The wall kernel: the paper's factor 2h sum_j A_j W_ij / |r_ij| in the limit of a dense
   // set of boundary points on an infinite plane (line in 2-D) at distance d from the

@@ -1,4 +1,5 @@
 // Penalty wall kernel and acceleration (sdph_wall_penalty.h, PHYSICS.md section 9).
+#include "sdph_kernel.h"
 #include "sdph_wall_penalty.h"
 
 #include <gtest/gtest.h>
@@ -16,19 +17,18 @@ constexpr double h = 8.55e-3;    // the paper's smoothing length
 // offset by half a spacing from the foot of the particle, which sits at height d.
 double boundary_point_sum(double d, double a, int dimension)
 {
-  const double sigma = wp::cubic_spline_norm(h, dimension);
   const int n = static_cast<int>(std::ceil(2.0 * h / a)) + 1;
   double sum = 0.0;
   for (int i = -n; i < n; i++) {
     const double s1 = (i + 0.5) * a;
     if (dimension == 2) {
       const double r = std::sqrt(d * d + s1 * s1);
-      sum += a * sigma * wp::cubic_spline_shape(r / h) / r;
+      sum += a * sdph::cubic_spline(r, h, dimension) / r;
     } else {
       for (int j = -n; j < n; j++) {
         const double s2 = (j + 0.5) * a;
         const double r = std::sqrt(d * d + s1 * s1 + s2 * s2);
-        sum += a * a * sigma * wp::cubic_spline_shape(r / h) / r;
+        sum += a * a * sdph::cubic_spline(r, h, dimension) / r;
       }
     }
   }
@@ -52,12 +52,12 @@ TEST(WallPenaltyKernel, CubicSplineIsNormalised)
 {
   const double two_d = simpson(
       [](double r) {
-        return 2.0 * M_PI * r * wp::cubic_spline_norm(h, 2) * wp::cubic_spline_shape(r / h);
+        return 2.0 * M_PI * r * sdph::cubic_spline(r, h, 2);
       },
       0.0, 2.0 * h, 2000);
   const double three_d = simpson(
       [](double r) {
-        return 4.0 * M_PI * r * r * wp::cubic_spline_norm(h, 3) * wp::cubic_spline_shape(r / h);
+        return 4.0 * M_PI * r * r * sdph::cubic_spline(r, h, 3);
       },
       0.0, 2.0 * h, 2000);
   EXPECT_NEAR(two_d, 1.0, 1e-10);
@@ -95,7 +95,7 @@ TEST(WallPenaltyKernel, CoarsePointsScatterAroundTheIntegral)
     for (int j = -10; j <= 10; j++) {
       const double s = j * spacing - shift;
       const double r = std::sqrt(d * d + s * s);
-      sum += spacing * wp::cubic_spline_norm(h, 2) * wp::cubic_spline_shape(r / h) / r;
+      sum += spacing * sdph::cubic_spline(r, h, 2) / r;
     }
     sum *= 2.0 * h;
     lo = std::min(lo, sum);
