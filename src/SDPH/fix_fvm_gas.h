@@ -117,6 +117,10 @@ class FixFVMGas : public Fix {
   double plane_average(const std::vector<double> &f, double height, double &alpha_mean) const;
   void gas_momentum(double *mom) const;
   double pressure_drop(double *alpha_mean) const;
+
+ public:
+  // Read access to the gas solver (grid block and fields), for compute fvm/bubble.
+  const sdph::fvm::GasSolver *gas_solver() const { return solver.get(); }
 };
 
 }    // namespace LAMMPS_NS
