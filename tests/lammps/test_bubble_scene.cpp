@@ -1,0 +1,258 @@
+// The paper's bubble scene (examples/bubble-orifice/bed.in) reduced: SDPH spacing and grid
+// twice the paper's (11.4 mm particles, 22.8 mm cells, 2200 grains), short runs.  Checks
+// that a bubble forms at the orifice and grows, that the solids mass is conserved exactly and
+// nothing is non-finite, the hard cases, compute fvm/bubble against sdph::find_bubble on the
+// same grid, and the compute's bad-input errors.
+#include "lammps_fixture.h"
+
+#include "compute.h"
+#include "fix_fvm_gas.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "sdph_bubble.h"
+#include "sdph_fvm_solver.h"
+#include "variable.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace sdph_test;
+
+namespace {
+
+constexpr double kCell = 0.0228;    // gas cell of the reduced scene (res 2)
+
+// Run bed.in with the given variables (index variables defined first win).
+void run_bed(LAMMPS_NS::LAMMPS *lmp, const std::map<std::string, std::string> &vars)
+{
+  std::string script = "variable pot index " + source_path("potentials") + "\n";
+  for (const auto &[name, value] : vars) script += "variable " + name + " index " + value + "\n";
+  commands(lmp, script);
+  lmp->input->file(source_path("examples/bubble-orifice/bed.in").c_str());
+}
+
+double equal(LAMMPS_NS::LAMMPS *lmp, const std::string &formula)
+{
+  return lmp->input->variable->compute_equal(formula);
+}
+
+// Rows of the bubble series file (fix print of bed.in): t De xc yc height detached ...
+std::vector<std::vector<double>> read_series(const std::string &path)
+{
+  std::vector<std::vector<double>> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream s(line);
+    std::vector<double> row;
+    double v;
+    while (s >> v) row.push_back(v);
+    if (row.size() >= 6) rows.push_back(row);
+  }
+  return rows;
+}
+
+void expect_finite_and_inside(LAMMPS_NS::LAMMPS *lmp)
+{
+  const auto atoms = gather_atoms(lmp, {"x", "y", "vx", "vy", "rho", "theta"});
+  for (const auto &[id, v] : atoms) {
+    for (double value : v) ASSERT_TRUE(std::isfinite(value)) << "atom " << id;
+    ASSERT_GE(v[0], 0.0);
+    ASSERT_LE(v[0], 0.57);
+    ASSERT_GT(v[4], 0.0) << "atom " << id << " density";
+    ASSERT_GE(v[5], 0.0) << "atom " << id << " theta";
+  }
+}
+
+}    // namespace
+
+// Reduced scene, case A, v_inj = 10 m/s, 0.02 s of settling at U_mf, then 0.1 s of
+// injection.  Asserted: (1) a bubble (alpha_g > 0.85) is at the orifice from t = 0.05 s on,
+// its centroid within one cell of the orifice axis x = 0.285 m and in the lower third of the
+// bed, not detached; (2) from its first appearance to t = 0.1 s D_e never falls between
+// samples (every 5 ms) by more than one cell of area, and D_e(0.1 s) > 1.5 D_e(first);
+// (3) its area S(t) <= (v_inj*0.015 - U_mf*W) t / 0.40, the gas balance: the bubble's cells
+// (alpha_g > 0.85, from 0.45 at most before) cannot hold more than the excess gas injected
+// through the orifice window W; (4) the grains' mass and count are exactly those at the start;
+// (5) all positions, velocities, densities and theta are finite (and x inside the box).
+TEST(BubbleScene, ReducedSceneFormsAGrowingBubbleAtTheOrifice)
+{
+  const std::string series = scratch_dir("bubble_scene") + "/bubble.txt";
+  auto lmp = make_lammps(MPI_COMM_SELF);
+  run_bed(
+      lmp.get(),
+      {{"res", "2"}, {"settle", "0.02"}, {"tend", "0.1"}, {"thermo", "100"}, {"series", series}});
+  const double mass0 = 2200 * 0.55 * 3060 * 0.0114 * 0.0114;
+  EXPECT_EQ(equal(lmp.get(), "count(grains)"), 2200.0);
+  EXPECT_NEAR(equal(lmp.get(), "mass(grains)"), mass0, 1e-9 * mass0);
+  // exactly: the same masses summed in the same order as at the start
+  auto fresh = make_lammps(MPI_COMM_SELF);
+  run_bed(fresh.get(),
+          {{"res", "2"},
+           {"settle", "0"},
+           {"tend", "0"},
+           {"series", scratch_dir("bubble_scene_aux") + "/bubble.txt"}});
+  EXPECT_EQ(equal(lmp.get(), "mass(grains)"), equal(fresh.get(), "mass(grains)"));
+  expect_finite_and_inside(lmp.get());
+
+  const auto rows = read_series(series);
+  ASSERT_GE(rows.size(), 20u);
+  const double W = 0.0228, q_excess = 10.0 * 0.015 - 0.08 * W;
+  int first = -1;
+  for (std::size_t k = 0; k < rows.size(); k++) {
+    const double t = rows[k][0], De = rows[k][1];
+    const double S = M_PI * De * De / 4.0;
+    EXPECT_LE(S, q_excess * t / 0.40 + 1e-12) << "t " << t;
+    if (De > 0 && first < 0) first = static_cast<int>(k);
+    if (t >= 0.05 - 1e-9) {
+      ASSERT_GT(De, 0.0) << "no bubble at the orifice at t = " << t;
+      EXPECT_NEAR(rows[k][2], 0.285, kCell) << "t " << t;
+      EXPECT_LT(rows[k][3], 0.5 / 3) << "t " << t;
+      EXPECT_EQ(rows[k][5], 0.0) << "detached at t = " << t;
+    }
+  }
+  ASSERT_GE(first, 0);
+  for (std::size_t k = first + 1; k < rows.size(); k++) {
+    const double s0 = M_PI * rows[k - 1][1] * rows[k - 1][1] / 4;
+    const double s1 = M_PI * rows[k][1] * rows[k][1] / 4;
+    EXPECT_GE(s1, s0 - kCell * kCell - 1e-12) << "D_e falls at t = " << rows[k][0];
+  }
+  std::printf("[ bubble ] reduced scene: D_e %.4f m at t = %.3f s (first), %.4f m at t = %.3f s\n",
+              rows[first][1], rows[first][0], rows.back()[1], rows.back()[0]);
+  EXPECT_GT(rows.back()[1], 1.5 * rows[first][1]);
+
+  // compute fvm/bubble against sdph::find_bubble on the same grid (serial: the block is the
+  // whole grid), with the distributor plate's two layers left out as bottom 0 does
+  auto *gas = dynamic_cast<LAMMPS_NS::FixFVMGas *>(lmp->modify->fix[lmp->modify->find_fix("gas")]);
+  ASSERT_NE(gas, nullptr);
+  const auto &b = gas->gas_solver()->block;
+  sdph::BubbleGrid grid;
+  grid.n[0] = b.nglobal[0];
+  grid.n[1] = b.nglobal[1] - 2;
+  grid.origin[0] = b.origin[0];
+  grid.origin[1] = b.origin[1] + 2 * b.h[1];
+  grid.spacing[0] = b.h[0];
+  grid.spacing[1] = b.h[1];
+  std::vector<double> alpha;
+  for (int j = 2; j < b.nglobal[1]; j++)
+    for (int i = 0; i < b.nglobal[0]; i++)
+      alpha.push_back(gas->gas_solver()->alpha[b.idx(i, j, 0)]);
+  sdph::BubbleSettings set;
+  set.orifice_lo[0] = 0.2736 - 0.5 * kCell * (1 - 1e-9);
+  set.orifice_hi[0] = 0.2964 + 0.5 * kCell * (1 - 1e-9);
+  set.min_size = 2 * kCell * kCell;
+  const auto report = sdph::find_bubble(grid, alpha, set);
+  auto *bub = lmp->modify->compute[lmp->modify->find_compute("bub")];
+  bub->compute_vector();
+  ASSERT_TRUE(report.at_orifice.found);
+  EXPECT_DOUBLE_EQ(bub->vector[0], report.bubble().equivalent_diameter);
+  EXPECT_DOUBLE_EQ(bub->vector[3], report.bubble().centroid[1]);
+  EXPECT_DOUBLE_EQ(bub->vector[10], report.surface);
+}
+
+// Hard cases, each 0.01 s settling + 0.02 s of injection on the reduced scene: they run
+// without error, finite, mass conserved, particles inside.
+TEST(BubbleScene, HardCasesRunWithoutBlowUp)
+{
+  const std::vector<std::map<std::string, std::string>> cases = {
+      {{"vinj", "20"}}, {{"case", "C"}}, {{"alpha0", "0.5775"}}};    // 0.5775 = 1.05 x 0.55
+  for (auto vars : cases) {
+    vars["res"] = "2";
+    vars["settle"] = "0.01";
+    vars["tend"] = "0.02";
+    vars["series"] = scratch_dir("bubble_scene_hard") + "/bubble.txt";
+    auto lmp = make_lammps(MPI_COMM_SELF);
+    const std::string message = error_message([&] {
+      run_bed(lmp.get(), vars);
+    });
+    EXPECT_EQ(message, "") << vars.begin()->first << " " << vars.begin()->second;
+    if (!message.empty()) continue;
+    expect_finite_and_inside(lmp.get());
+    EXPECT_EQ(equal(lmp.get(), "count(grains)"), 2200.0);
+  }
+}
+
+// A time step twice the limit that pair sdph/ktgf reports for the scene stops the run with
+// an error naming the limit (dtcheck error).
+TEST(BubbleScene, TimeStepTwiceTheLimitStopsWithAnError)
+{
+  auto probe = make_lammps(MPI_COMM_SELF);
+  run_bed(probe.get(),
+          {{"res", "2"},
+           {"settle", "0"},
+           {"tend", "0"},
+           {"series", scratch_dir("bubble_scene_aux") + "/bubble.txt"}});
+  const double limit = equal(probe.get(), "v_limit");
+  ASSERT_GT(limit, 0.0);
+  auto lmp = make_lammps(MPI_COMM_SELF);
+  char dt[32];
+  std::snprintf(dt, sizeof dt, "%.6g", 2 * limit);
+  const std::string message = error_message([&] {
+    run_bed(lmp.get(),
+            {{"res", "2"},
+             {"settle", "0.01"},
+             {"tend", "0.01"},
+             {"dt", dt},
+             {"dtcheck", "error"},
+             {"series", scratch_dir("bubble_scene_aux") + "/bubble.txt"}});
+  });
+  EXPECT_NE(message.find("exceeds the time-step limit"), std::string::npos) << message;
+}
+
+TEST(BubbleScene, ComputeBadInput)
+{
+  const std::string scene = R"(
+units si
+dimension 2
+atom_style sdph
+boundary f f p
+region box block 0 0.1 0 0.2 -0.001 0.001
+create_box 1 box
+create_atoms 1 single 0.05 0.05 0
+set_sdph all mass 0.01 rho 1500 dmean 285e-6
+fix gas all fvm/gas cells 10 20 rho_s 3060
+fix nve all nve
+)";
+  auto error_of = [&](const std::string &line) {
+    auto lmp = make_lammps(MPI_COMM_SELF);
+    return error_message([&] {
+      commands(lmp.get(), scene + line);
+    });
+  };
+  auto has = [](const std::string &message, const std::string &part) {
+    EXPECT_NE(message.find(part), std::string::npos) << "message: " << message;
+  };
+  has(error_of("compute b all fvm/bubble"), "compute fvm/bubble: expected a fix fvm/gas ID");
+  has(error_of("compute b all fvm/bubble gas"), "compute fvm/bubble: keyword orifice is required");
+  has(error_of("compute b all fvm/bubble gas orifice 0.05"),
+      "compute fvm/bubble: keyword orifice needs 2 value(s)");
+  has(error_of("compute b all fvm/bubble gas orifice 0.06 0.04"),
+      "compute fvm/bubble: orifice hi must be > lo");
+  has(error_of("compute b all fvm/bubble gas orifice 0.04 0.06 threshold 1.5"),
+      "compute fvm/bubble: threshold must be in (0,1)");
+  has(error_of("compute b all fvm/bubble gas orifice 0.04 0.06 min/size -1"),
+      "compute fvm/bubble: min/size must be >= 0");
+  has(error_of("compute b all fvm/bubble gas orifice 0.04 0.06 colour red"),
+      "compute fvm/bubble: unknown keyword colour");
+  has(error_of("compute b all fvm/bubble nogas orifice 0.04 0.06\nrun 0"),
+      "compute fvm/bubble: fix ID nogas does not exist");
+  has(error_of("compute b all fvm/bubble nve orifice 0.04 0.06\nrun 0"),
+      "compute fvm/bubble: fix nve is not a fix fvm/gas");
+  has(error_of("compute b all fvm/bubble gas orifice 0.3 0.4\nrun 0"),
+      "compute fvm/bubble: orifice lies outside the grid");
+  has(error_of("compute b all fvm/bubble gas orifice 0.04 0.06 bottom 0.5\n"
+               "thermo_style custom step c_b[1]\nrun 0"),
+      "compute fvm/bubble: bottom lies above the grid");
+  // a valid definition runs and reports no bubble in a box of pure gas below the surface
+  EXPECT_EQ(error_of("compute b all fvm/bubble gas orifice 0.04 0.06\n"
+                     "thermo_style custom step c_b[1] c_b[8]\nrun 0"),
+            "");
+}
