@@ -1,0 +1,68 @@
+"""Summary of bench/bubble_speed_error.sh: bubble_speed_error.py OUT FINEST RES..."""
+import os
+import re
+import sys
+
+import numpy as np
+
+out, finest, resolutions = sys.argv[1], sys.argv[2], sys.argv[3:]
+
+
+def last_run(log):
+    """Loop time, steps, atoms and the timing breakdown of the last run in a LAMMPS log."""
+    text = open(log).read()
+    loops = re.findall(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)
+    wall, procs, steps, atoms = loops[-1]
+    tail = text[text.rfind("Loop time of"):]
+    sections = {}
+    for name in ("Pair", "Neigh", "Comm", "Output", "Modify", "Other"):
+        m = re.search(r"^%s\s*\|.*?\|\s*([\d.eE+-]+)\s*\|.*\|\s*([\d.]+)\s*$" % name, tail, re.M)
+        if m is None:
+            m = re.search(r"^%s\s*\|\s*\|\s*([\d.eE+-]+)\s*\|\s*\|\s*\|\s*([\d.]+)" % name, tail, re.M)
+        if m:
+            sections[name] = (float(m.group(1)), float(m.group(2)))
+    return float(wall), int(procs), int(steps), int(atoms), sections
+
+
+def series(path):
+    data = np.loadtxt(path, comments="#", ndmin=2)
+    return data[:, 0], data[:, 1]
+
+
+tf, df = series(os.path.join(out, "bubble_res%s.txt" % finest))
+rows = []
+for r in resolutions:
+    wall, procs, steps, atoms, _ = last_run(os.path.join(out, "log.res%s.np1" % r))
+    t, d = series(os.path.join(out, "bubble_res%s.txt" % r))
+    mask = tf <= 0.25 + 1e-9
+    err = np.max(np.abs(np.interp(tf[mask], t, d) - df[mask]))
+    rows.append((r, atoms, wall, atoms * steps / wall, err))
+    print("bubble scene res %s: %d atoms, %d steps on %d rank: wall %.1f s, %.3g particle-steps/s, "
+          "max |D_e - D_e(res %s)| over t <= 0.25 s = %.4f m" % (r, atoms, steps, procs, wall,
+                                                                 atoms * steps / wall, finest, err))
+for np_ in (1, 2):
+    log = os.path.join(out, "log.res%s.np%d" % (finest, np_))
+    wall, procs, steps, atoms, sec = last_run(log)
+    parts = ", ".join("%s %.1f s (%.1f%%)" % (k, v[0], v[1]) for k, v in sec.items())
+    print("reference run res %s on %d rank(s): %d steps (%.2f s simulated), wall %.1f s: %s" %
+          (finest, procs, steps, steps * 5e-5, wall, parts))
+w1 = last_run(os.path.join(out, "log.res%s.np1" % finest))[0]
+w2 = last_run(os.path.join(out, "log.res%s.np2" % finest))[0]
+print("1 -> 2 ranks speed-up of the reference run: %.2f" % (w1 / w2))
+
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for r, atoms, wall, rate, err in rows[:-1]:
+        ax.loglog(wall, err, "o")
+        ax.annotate("res %s" % r, (wall, err))
+    ax.set_xlabel("wall time of 0.30 s simulated, 1 rank (s)")
+    ax.set_ylabel("max |D_e - D_e(finest)|, t <= 0.25 s (m)")
+    ax.set_title("bubble scene: error vs wall time")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "bubble_speed_error.png"), dpi=120)
+    print("plot: %s" % os.path.join(out, "bubble_speed_error.png"))
+except ImportError:
+    pass
