@@ -141,7 +141,7 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     rho_g(1.225), mu_g(1.7895e-5), tolerance(1e-5), max_iterations(200), relax(0.9),
     have_state(false), last_gas_step(-1), mass_in_total(0), mass_out_total(0), last_imbalance(0),
     last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
-    stored(nullptr), last_force_step(-1)
+    stored(nullptr), last_force_step(-1), natoms_at_force(-1)
 {
   const std::string cmd = "fix fvm/gas";
   restart_global = 1;
@@ -381,6 +381,11 @@ void FixFVMGas::grow_arrays(int nmax)
   memory->grow(stored, nmax, kStored, "fvm/gas:stored");
 }
 
+void FixFVMGas::set_arrays(int i)
+{
+  for (int k = 0; k < kStored; k++) stored[i][k] = 0.0;
+}
+
 void FixFVMGas::copy_arrays(int i, int j, int)
 {
   for (int k = 0; k < kStored; k++) stored[j][k] = stored[i][k];
@@ -533,15 +538,26 @@ void FixFVMGas::update_inlets(bool constants_only)
     return input->variable->compute_equal(iv);
   };
   for (int f = 0; f < 6; f++)
-    if (bc_type[f] == static_cast<int>(Bc::inlet)) solver->bc[f].velocity = value(bc_velocity[f]);
+    if (bc_type[f] == static_cast<int>(Bc::inlet)) {
+      solver->bc[f].velocity = value(bc_velocity[f]);
+      if (!std::isfinite(solver->bc[f].velocity))
+        error->all(FLERR, "fix fvm/gas: bc {} inlet: velocity {} is not finite", face_names[f],
+                   bc_velocity[f].variable.empty() ? "value" : "v_" + bc_velocity[f].variable);
+    }
   std::vector<int> count(6, 0);
-  for (const auto &p : patches)
-    solver->bc[p.face].patches[count[p.face]++].velocity = value(p.velocity);
+  for (const auto &p : patches) {
+    const double v = value(p.velocity);
+    if (!std::isfinite(v))
+      error->all(FLERR, "fix fvm/gas: patch on {}: velocity {} is not finite", face_names[p.face],
+                 p.velocity.variable.empty() ? "value" : "v_" + p.velocity.variable);
+    solver->bc[p.face].patches[count[p.face]++].velocity = v;
+  }
 }
 
 void FixFVMGas::setup(int)
 {
-  if (last_force_step == update->ntimestep) {
+  // atoms added or deleted since (create_atoms, delete_atoms) have no stored force: recompute
+  if (last_force_step == update->ntimestep && natoms_at_force == atom->natoms) {
     double **f = atom->f;
     auto *avec = mode == Mode::sdph ? dynamic_cast<AtomVecSDPH *>(atom->avec) : nullptr;
     double fsum[3] = {0.0, 0.0, 0.0};
@@ -587,9 +603,10 @@ void FixFVMGas::couple(bool allow_solve)
   const double dt = update->dt;
   const bigint step = update->ntimestep;
   const bool gas_step = allow_solve && (step % nevery == 0);
-  // on a gas step (and in the setup right after one, e.g. after read_restart) the drag
-  // coefficient comes from the gas velocity before that solve
-  const bool use_old = gas_step || (have_state && last_gas_step == step);
+  // the drag coefficient comes from the gas velocity before this step's solve: the current
+  // field on a gas step; in a setup right after a gas step of the same time step (when no
+  // stored forces can be re-applied) the field saved before that solve
+  const bool use_old = !gas_step && have_state && last_gas_step == step;
 
   const double *rho_s_type = nullptr;
   if (mode == Mode::sdph && rho_s_keyword <= 0.0) {
@@ -623,7 +640,7 @@ void FixFVMGas::couple(bool allow_solve)
     pcs.push_back(pc);
   }
 
-  // 1. solids volume fraction at cells and faces
+  // 1. solids volume fraction at the cells
   const double vcell = b.cell_volume();
   auto deposit_fraction = [&](int grid, std::vector<double> &target) {
     std::fill(work_s.begin(), work_s.end(), 0.0);
@@ -648,7 +665,20 @@ void FixFVMGas::couple(bool allow_solve)
     return clamped;
   };
   int clamped = deposit_fraction(-1, s.alpha);
-  for (int d = 0; d < dim; d++) deposit_fraction(d, s.alpha_face[d]);
+  s.update_ghosts();
+  // face fractions: the mean of the two cells (a deposit straight onto the faces would pile
+  // the solids of the half cell next to a wall or inlet onto the first interior face)
+  for (int d = 0; d < dim; d++) {
+    const int sd = b.stride[d];
+    int hi[3] = {b.n[0], b.n[1], b.n[2]};
+    hi[d] = b.face_end(d);
+    for (int k = 0; k < hi[2]; k++)
+      for (int j = 0; j < hi[1]; j++)
+        for (int i = 0; i < hi[0]; i++) {
+          const std::size_t c = b.idx(i, j, k);
+          s.alpha_face[d][c] = 0.5 * (s.alpha[c] + s.alpha[c - sd]);
+        }
+  }
   if (!have_state) {
     s.alpha_old = s.alpha;
     for (int d = 0; d < dim; d++) s.alpha_face_old[d] = s.alpha_face[d];
@@ -722,12 +752,44 @@ void FixFVMGas::couple(bool allow_solve)
     std::vector<double> &g = gp[d];
     for (std::size_t c = static_cast<std::size_t>(sd); c < b.size; c++)
       g[c] = (s.p[c] - s.p[c - sd]) / b.h[d];
+    // wall and inlet faces carry no momentum equation: extend the first interior gradient
+    if (!b.periodic[d])
+      for (int side = 0; side < 2; side++) {
+        if ((side == 0 && !b.at_low(d)) || (side == 1 && !b.at_high(d))) continue;
+        if (bc_type[2 * d + side] == static_cast<int>(Bc::outlet)) continue;
+        int lo[3], hi[3];
+        for (int e = 0; e < 3; e++) {
+          lo[e] = -b.g[e];
+          hi[e] = b.n[e] + b.g[e];
+        }
+        lo[d] = side == 0 ? 0 : b.n[d];
+        hi[d] = lo[d] + 1;
+        for (int k = lo[2]; k < hi[2]; k++)
+          for (int j = lo[1]; j < hi[1]; j++)
+            for (int i = lo[0]; i < hi[0]; i++) {
+              const std::size_t c = b.idx(i, j, k);
+              g[c] = side == 0 ? g[c + sd] : g[c - sd];
+            }
+      }
   }
+  // pressure-force weights: the mean of the two cells' weights at each face (consistent
+  // with the face fractions above, so that the pressure forces on gas and solids sum to
+  // -grad P over the box)
+  auto pressure_stencil = [&](const sdph::fvm::Stencil3 &cell, int d) {
+    sdph::fvm::Stencil3 st = cell;
+    const sdph::fvm::AxisWeights &a = cell.ax[d];
+    sdph::fvm::AxisWeights &w = st.ax[d];
+    w.first = a.first;
+    w.count = a.count + 1;
+    for (int k = 0; k < w.count; k++)
+      w.w[k] = 0.5 * ((k > 0 ? a.w[k - 1] : 0.0) + (k < a.count ? a.w[k] : 0.0));
+    return st;
+  };
   for (const auto &pc : pcs) {
     const int i = pc.i;
     for (int d = 0; d < dim; d++) {
       const double ug = sdph::fvm::interpolate(b, pc.face[d], s.u[d]);
-      const double gradp = sdph::fvm::interpolate(b, pc.face[d], gp[d]);
+      const double gradp = sdph::fvm::interpolate(b, pressure_stencil(pc.cell, d), gp[d]);
       const double fd = pc.k * (ug - pc.vstar[d]) - pc.vs * gradp;
       if (!std::isfinite(fd))
         error->one(FLERR, "fix fvm/gas: non-finite coupling force on atom {} at step {}",
@@ -745,6 +807,7 @@ void FixFVMGas::couple(bool allow_solve)
     }
   }
   last_force_step = step;
+  natoms_at_force = atom->natoms;
   MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
 
   if (allow_solve && vtk_every > 0 && step % vtk_every == 0) write_vtk();
@@ -922,7 +985,7 @@ std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s)
   }
   return r;
 }
-constexpr int kHeader = 13;
+constexpr int kHeader = 14;
 }    // namespace
 
 void FixFVMGas::write_restart(FILE *fp)
@@ -970,6 +1033,7 @@ void FixFVMGas::write_restart(FILE *fp)
     list[10] = last_res_u;
     list[11] = last_res_c;
     list[12] = static_cast<double>(last_force_step);
+    list[13] = static_cast<double>(natoms_at_force);
     for (std::size_t m = 0; m + 1 < all.size(); m += 2)
       list[kHeader + static_cast<std::size_t>(all[m])] = all[m + 1];
     const int size = static_cast<int>(list.size() * sizeof(double));
@@ -996,6 +1060,7 @@ void FixFVMGas::restart(char *buf)
   last_res_u = list[10];
   last_res_c = list[11];
   last_force_step = static_cast<bigint>(list[12]);
+  natoms_at_force = static_cast<bigint>(list[13]);
   const int G[3] = {b.nglobal[0] + 1, b.nglobal[1] + 1, b.dim == 3 ? b.nglobal[2] + 1 : 1};
   const std::size_t gsize = static_cast<std::size_t>(G[0]) * G[1] * G[2];
   for (std::size_t q = 0; q < fields.size(); q++) {
