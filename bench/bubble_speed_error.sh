@@ -6,7 +6,8 @@
 # the wall time, particle-steps per second and the D_e(t) error against the finest run (max
 # over t <= 0.25 s), the LAMMPS timing breakdown (Pair / Modify / Comm) of the finest run on
 # 1 and 2 ranks, and plots error vs wall time (bench/bubble_speed_error.png).
-#   bench/bubble_speed_error.sh [lmp] ; RES="2 1.25 1" TEND=0.30 OUT=dir override
+#   bench/bubble_speed_error.sh [lmp] ; RES="2 1.25 1" TEND=0.30 OUT=dir override; EXTRA adds
+#   -var options to the finest 1-rank run (e.g. EXTRA="-var dump 500 -var vtk 500" for figures)
 set -e
 here=$(cd "$(dirname "$0")/.." && pwd)
 lmp=${1:-$here/build/lmp}
@@ -17,8 +18,12 @@ mkdir -p "$OUT"
 cp "$here/examples/bubble-orifice/bed.in" "$OUT/bed.in"    # LAMMPS reads its input as it goes
 cd "$OUT"
 finest=
+finest_res=$(echo $RES | awk '{print $NF}')
+mkdir -p gas
 for r in $RES; do
-  "$lmp" -in bed.in -var pot "$here/potentials" -var res "$r" -var tend "$TEND" -var thermo 100 \
+  extra=
+  [ "$r" = "$finest_res" ] && extra=$EXTRA
+  "$lmp" -in bed.in $extra -var pot "$here/potentials" -var res "$r" -var tend "$TEND" -var thermo 100 \
     -var series "bubble_res$r.txt" -log "log.res$r.np1" -screen none
   finest=$r
 done
