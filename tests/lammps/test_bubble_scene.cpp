@@ -256,3 +256,69 @@ fix nve all nve
                      "thermo_style custom step c_b[1] c_b[8]\nrun 0"),
             "");
 }
+
+// 3-D: a packed block (alpha_s = 0.55) with a cubic cavity at the centre of the bottom.  The
+// compute finds the cavity as the bubble at the orifice, centred on the orifice axis, with
+// (6 V / pi)^(1/3) between the cavity's inner cells and the whole cavity, and its outputs
+// equal sdph::find_bubble on the grid of the fix.
+TEST(BubbleScene, ThreeDimensionalCavityIsTheBubble)
+{
+  auto lmp = make_lammps(MPI_COMM_SELF);
+  commands(lmp.get(), R"(
+units si
+atom_style sdph
+atom_modify map array
+boundary f f f
+region box block 0 0.1 0 0.1 0 0.12 units box
+create_box 1 box
+lattice sc 0.005 origin 0.5 0.5 0.5
+region bed block 0 0.1 0 0.1 0 0.07 units box
+region cavity block 0.03 0.07 0.03 0.07 0 0.04 units box side out
+region solid intersect 2 bed cavity
+create_atoms 1 region solid
+set_sdph all mass $(0.55*3060*0.005^3) rho $(0.55*3060) dmean 285e-6
+pair_style zero 0.01
+pair_coeff * *
+fix gas all fvm/gas cells 10 10 12 rho_s 3060 bc zlo inlet 0.05 bc zhi outlet 0
+fix nve all nve
+compute bub all fvm/bubble gas orifice 0.04 0.06 0.04 0.06
+thermo_style custom step c_bub[1] c_bub[3] c_bub[4] c_bub[5] c_bub[11]
+run 0
+)");
+  auto *bub = lmp->modify->compute[lmp->modify->find_compute("bub")];
+  bub->compute_vector();
+  const double De = bub->vector[0];
+  const double inner = std::cbrt(6 * (2 * 2 * 3 * 1e-6) / M_PI);
+  const double whole = std::cbrt(6 * (4 * 4 * 4 * 1e-6) / M_PI);
+  std::printf("[ bubble 3-D ] D_e %.4f m (inner cells %.4f, whole cavity %.4f), surface %.4f m\n",
+              De, inner, whole, bub->vector[10]);
+  EXPECT_GE(De, inner);
+  EXPECT_LE(De, whole + 1e-12);
+  EXPECT_NEAR(bub->vector[2], 0.05, 1e-9);
+  EXPECT_NEAR(bub->vector[3], 0.05, 1e-9);
+  EXPECT_NEAR(bub->vector[10], 0.07, 0.0101);    // the bed surface, within a cell
+
+  auto *gas = dynamic_cast<LAMMPS_NS::FixFVMGas *>(lmp->modify->fix[lmp->modify->find_fix("gas")]);
+  const auto &b = gas->gas_solver()->block;
+  sdph::BubbleGrid grid;
+  grid.dimension = 3;
+  grid.vertical = 2;
+  std::vector<double> alpha;
+  for (int d = 0; d < 3; d++) {
+    grid.n[d] = b.nglobal[d];
+    grid.origin[d] = b.origin[d];
+    grid.spacing[d] = b.h[d];
+  }
+  for (int k = 0; k < b.n[2]; k++)
+    for (int j = 0; j < b.n[1]; j++)
+      for (int i = 0; i < b.n[0]; i++) alpha.push_back(gas->gas_solver()->alpha[b.idx(i, j, k)]);
+  sdph::BubbleSettings set;
+  for (int d = 0; d < 2; d++) {
+    set.orifice_lo[d] = 0.04 - 0.005 * (1 - 1e-9);
+    set.orifice_hi[d] = 0.06 + 0.005 * (1 - 1e-9);
+  }
+  const auto report = sdph::find_bubble(grid, alpha, set);
+  ASSERT_TRUE(report.at_orifice.found);
+  EXPECT_DOUBLE_EQ(De, report.at_orifice.equivalent_diameter);
+  EXPECT_DOUBLE_EQ(bub->vector[4], report.at_orifice.centroid[2]);
+}
