@@ -21,6 +21,8 @@ def last_run(log):
             m = re.search(r"^%s\s*\|\s*\|\s*([\d.eE+-]+)\s*\|\s*\|\s*\|\s*([\d.]+)" % name, tail, re.M)
         if m:
             sections[name] = (float(m.group(1)), float(m.group(2)))
+    cpu = re.findall(r"([\d.]+)% CPU use", text)
+    sections["CPU use"] = (float(cpu[-1]) if cpu else float("nan"), 0.0)
     return float(wall), int(procs), int(steps), int(atoms), sections
 
 
@@ -32,18 +34,19 @@ def series(path):
 tf, df = series(os.path.join(out, "bubble_res%s.txt" % finest))
 rows = []
 for r in resolutions:
-    wall, procs, steps, atoms, _ = last_run(os.path.join(out, "log.res%s.np1" % r))
+    wall, procs, steps, atoms, sec = last_run(os.path.join(out, "log.res%s.np1" % r))
     t, d = series(os.path.join(out, "bubble_res%s.txt" % r))
     mask = tf <= 0.25 + 1e-9
     err = np.max(np.abs(np.interp(tf[mask], t, d) - df[mask]))
     rows.append((r, atoms, wall, atoms * steps / wall, err))
-    print("bubble scene res %s: %d atoms, %d steps on %d rank: wall %.1f s, %.3g particle-steps/s, "
-          "max |D_e - D_e(res %s)| over t <= 0.25 s = %.4f m" % (r, atoms, steps, procs, wall,
-                                                                 atoms * steps / wall, finest, err))
+    print("bubble scene res %s: %d atoms, %d steps on %d rank: wall %.1f s (%.1f%% CPU use), "
+          "%.3g particle-steps/s, max |D_e - D_e(res %s)| over t <= 0.25 s = %.4f m"
+          % (r, atoms, steps, procs, wall, sec["CPU use"][0], atoms * steps / wall, finest, err))
 for np_ in (1, 2):
     log = os.path.join(out, "log.res%s.np%d" % (finest, np_))
     wall, procs, steps, atoms, sec = last_run(log)
-    parts = ", ".join("%s %.1f s (%.1f%%)" % (k, v[0], v[1]) for k, v in sec.items())
+    parts = ", ".join("%s %.1f s (%.1f%%)" % (k, v[0], v[1]) for k, v in sec.items() if k != "CPU use")
+    parts += ", %.1f%% CPU use" % sec["CPU use"][0]
     print("reference run res %s on %d rank(s): %d steps (%.2f s simulated), wall %.1f s: %s" %
           (finest, procs, steps, steps * 5e-5, wall, parts))
 w1 = last_run(os.path.join(out, "log.res%s.np1" % finest))[0]
