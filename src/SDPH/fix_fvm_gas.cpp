@@ -22,7 +22,9 @@
 
 #include "sdph_drag.h"
 #include "sdph_fvm_coupling.h"
+#include "sdph_fvm_energy.h"
 #include "sdph_fvm_solver.h"
+#include "sdph_heat.h"
 
 #include <cmath>
 #include <cstring>
@@ -141,7 +143,9 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     rho_g(1.225), mu_g(1.7895e-5), tolerance(1e-5), max_iterations(200), relax(0.9),
     have_state(false), last_gas_step(-1), mass_in_total(0), mass_out_total(0), last_imbalance(0),
     last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
-    stored(nullptr), last_force_step(-1), natoms_at_force(-1)
+    stored(nullptr), last_force_step(-1), natoms_at_force(-1), energy(false), cp_g(1006.43),
+    k_g(0.0242), temp_g0(293.15), c_s_keyword(-1.0), heat_to_solids(0.0), heat_boundary(0.0),
+    last_substeps(0), warned_stiff(false)
 {
   const std::string cmd = "fix fvm/gas";
   restart_global = 1;
@@ -324,6 +328,8 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
       p.velocity = parse_velocity(arg[iarg + 2 + 2 * ntan]);
       patches.push_back(p);
       iarg += 3 + 2 * ntan;
+    } else if (const int used = energy_keyword(narg, arg, iarg)) {
+      iarg += used;
     } else {
       error->all(FLERR, cmd + ": unknown keyword {}", kw);
     }
@@ -360,6 +366,7 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
   }
   if (comm->style != 0) error->all(FLERR, cmd + ": needs comm_style brick");
   create_grid();
+  create_energy();
 
   restart_peratom = 1;
   FixFVMGas::grow_arrays(atom->nmax);
@@ -513,6 +520,7 @@ void FixFVMGas::init()
       error->all(FLERR, "fix fvm/gas: the box changed since the grid was made");
   if (mode == Mode::sdph && rho_s_keyword <= 0.0 && !force->pair_match("sdph/ktgf", 1))
     error->all(FLERR, "fix fvm/gas: atom_style sdph needs rho_s (keyword, or pair sdph/ktgf)");
+  if (energy_eq) pair_c_s();    // energy yes: c_s from the keyword or pair sdph/ktgf
   for (int f = 0; f < 6; f++)
     if (!bc_velocity[f].variable.empty()) {
       const int iv = input->variable->find(bc_velocity[f].variable.c_str());
@@ -568,6 +576,8 @@ void FixFVMGas::setup(int)
         fsum[d] += stored[i][d];
       }
       if (avec) avec->dtheta[i] += stored[i][3];
+      if (energy_eq)
+        avec->dtemp[i] += stored[i][4] / (atom->rmass[i] * particle_c_s(i, pair_c_s()));
     }
     MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
     return;
@@ -682,6 +692,7 @@ void FixFVMGas::couple(bool allow_solve)
   if (!have_state) {
     s.alpha_old = s.alpha;
     for (int d = 0; d < dim; d++) s.alpha_face_old[d] = s.alpha_face[d];
+    if (energy_eq) energy_eq->alpha_prev = s.alpha;
   }
   s.update_ghosts();
   nclamped = 0;
@@ -708,6 +719,70 @@ void FixFVMGas::couple(bool allow_solve)
     const double kfull = pc.beta * pc.vs / as;
     pc.k = kfull / (1.0 + kfull * dt / rmass[i]);
     for (int d = 0; d < 3; d++) pc.vstar[d] = v[i][d] + dt * f[i][d] / rmass[i];
+  }
+
+  // 2b. gas-solids heat (energy yes): Q = h_gs V_s / alpha_s (T_g - T_s) [W] into particle i
+  // (T1-18/19).  Over a step fix sdph gives the particle dt/2 (Q_prev + Q) (trapezoidal
+  // rule); exactly that energy is taken from the gas cells, with the particle's weights.
+  std::vector<double> heat_now;
+  const double *c_s_type = energy_eq ? pair_c_s() : nullptr;
+  if (energy_eq) {
+    const double pr = sdph::prandtl_number(cp_g, mu_g, k_g);
+    heat_now.resize(pcs.size());
+    if (gas_step) std::fill(work_s.begin(), work_s.end(), 0.0);
+    for (std::size_t n = 0; n < pcs.size(); n++) {
+      const auto &pc = pcs[n];
+      const int i = pc.i;
+      const double ag = std::min(sdph::fvm::interpolate(b, pc.cell, s.alpha), 1.0);
+      double slip2 = 0.0;
+      for (int d = 0; d < dim; d++) {
+        const double dv = sdph::fvm::interpolate(b, pc.face[d], uref[d]) - v[i][d];
+        slip2 += dv * dv;
+      }
+      const double d = avec->dmean[i];
+      const double re = rho_g * d * std::sqrt(slip2) / mu_g;
+      const double nu = sdph::gunn_nusselt(ag, re, pr);
+      // h_gs V_s / alpha_s = 6 k_g alpha_g Nu V_s / d^2 (no 1/alpha_s singularity)
+      const double g = 6.0 * k_g * ag * nu * pc.vs / (d * d);
+      const double tg = sdph::fvm::interpolate(b, pc.cell, energy_eq->T);
+      heat_now[n] = g * (tg - avec->temp[i]);
+      if (!std::isfinite(heat_now[n]))
+        error->one(FLERR, "fix fvm/gas: non-finite gas-solids heat on atom {} at step {}",
+                   atom->tag[i], step);
+      if (gas_step) {
+        // stiffness of the explicit exchange on the gas side: sum G dt / (alpha rho c_p V)
+        sdph::fvm::deposit(b, pc.cell, g, work_s);
+      }
+    }
+    if (gas_step && !warned_stiff) {
+      exchange->add_halo(b, work_s.data());
+      double worst = 0.0;
+      for (int k = 0; k < b.n[2]; k++)
+        for (int j = 0; j < b.n[1]; j++)
+          for (int i = 0; i < b.n[0]; i++) {
+            const std::size_t c = b.idx(i, j, k);
+            worst = std::max(worst, dt * nevery * work_s[c] / (s.alpha[c] * rho_g * cp_g * vcell));
+          }
+      worst = exchange->max(worst);
+      if (worst > 1.0) {
+        warned_stiff = true;
+        if (comm->me == 0)
+          error->warning(FLERR,
+                         "fix fvm/gas: gas-solids heat exchange is explicit on the gas side and "
+                         "the gas step is {:.3g} x its relaxation time (keep it below 1: "
+                         "smaller timestep or every)",
+                         worst);
+      }
+    }
+    if (allow_solve) {
+      std::vector<double> &pend = energy_eq->pending;
+      for (std::size_t n = 0; n < pcs.size(); n++) {
+        const double e = 0.5 * dt * (stored[pcs[n].i][4] + heat_now[n]);
+        sdph::fvm::deposit(b, pcs[n].cell, -e, pend);
+        heat_to_solids += e;
+      }
+      exchange->add_halo(b, pend.data());
+    }
   }
 
   // 3. the gas step
@@ -737,6 +812,22 @@ void FixFVMGas::couple(bool allow_solve)
     last_gas_step = step;
     have_state = true;
     check_finite("after the gas step");
+    if (energy_eq) {
+      const sdph::fvm::EnergyReport er = energy_eq->step(dt * nevery);
+      heat_boundary += er.boundary_heat;
+      last_substeps = er.substeps;
+      int bad = 0;
+      for (int k = 0; k < b.n[2]; k++)
+        for (int j = 0; j < b.n[1]; j++)
+          for (int i = 0; i < b.n[0]; i++)
+            if (!std::isfinite(energy_eq->T[b.idx(i, j, k)])) bad = 1;
+      int any = 0;
+      MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
+      if (any)
+        error->all(FLERR,
+                   "fix fvm/gas: non-finite gas temperature after the energy step at step {}",
+                   step);
+    }
     if (!r.converged && comm->me == 0)
       error->warning(FLERR,
                      "fix fvm/gas: SIMPLEC stopped at {} iterations at step {} (residuals {:.3e} "
@@ -804,6 +895,11 @@ void FixFVMGas::couple(bool allow_solve)
       // phi_gs = -3 beta Theta (T1-24) enters (3/2) rho dTheta/dt: dtheta += (2/3) phi_gs / rho
       stored[i][3] = -2.0 * pc.beta * avec->theta[i] / atom->rho[i];
       avec->dtheta[i] += stored[i][3];
+    }
+    stored[i][4] = 0.0;
+    if (energy_eq) {
+      stored[i][4] = heat_now[&pc - pcs.data()];
+      avec->dtemp[i] += stored[i][4] / (rmass[i] * particle_c_s(i, c_s_type));
     }
   }
   last_force_step = step;
@@ -960,7 +1056,7 @@ double FixFVMGas::compute_vector(int n)
     case 16:
       return nclamped;
     default:
-      return 0.0;
+      return n >= kVectorSize ? energy_vector(n - kVectorSize) : 0.0;
   }
 }
 
@@ -975,7 +1071,7 @@ struct FieldRef {
   std::vector<double> *f;
   int axis;    // -1: cell field, d: face field of axis d
 };
-std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s)
+std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s, sdph::fvm::GasEnergy *e)
 {
   std::vector<FieldRef> r = {{&s.alpha_old, -1}, {&s.p, -1}};
   for (int d = 0; d < s.block.dim; d++) {
@@ -983,8 +1079,14 @@ std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s)
     r.push_back({&s.u_old[d], d});
     r.push_back({&s.alpha_face_old[d], d});
   }
+  if (e) {
+    r.push_back({&e->T, -1});
+    r.push_back({&e->alpha_prev, -1});
+    r.push_back({&e->pending, -1});
+  }
   return r;
 }
+constexpr int kEnergyScalars = 2;    // after the fields: heat to the solids, boundary heat
 constexpr int kHeader = 14;
 }    // namespace
 
@@ -994,7 +1096,7 @@ void FixFVMGas::write_restart(FILE *fp)
   const Block &b = s.block;
   const int G[3] = {b.nglobal[0] + 1, b.nglobal[1] + 1, b.dim == 3 ? b.nglobal[2] + 1 : 1};
   const std::size_t gsize = static_cast<std::size_t>(G[0]) * G[1] * G[2];
-  const auto fields = restart_fields(s);
+  const auto fields = restart_fields(s, energy_eq.get());
   std::vector<double> mine;
   for (std::size_t q = 0; q < fields.size(); q++) {
     const int ax = fields[q].axis;
@@ -1018,8 +1120,15 @@ void FixFVMGas::write_restart(FILE *fp)
   }
   MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
               0, world);
+  double heat_total = 0.0;
+  MPI_Allreduce(&heat_to_solids, &heat_total, 1, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    std::vector<double> list(kHeader + fields.size() * gsize, 0.0);
+    std::vector<double> list(kHeader + fields.size() * gsize + (energy_eq ? kEnergyScalars : 0),
+                             0.0);
+    if (energy_eq) {
+      list[kHeader + fields.size() * gsize] = heat_total;
+      list[kHeader + fields.size() * gsize + 1] = heat_boundary;
+    }
     list[0] = b.nglobal[0];
     list[1] = b.nglobal[1];
     list[2] = b.nglobal[2];
@@ -1047,7 +1156,7 @@ void FixFVMGas::restart(char *buf)
   sdph::fvm::GasSolver &s = *solver;
   const Block &b = s.block;
   const double *list = reinterpret_cast<const double *>(buf);
-  const auto fields = restart_fields(s);
+  const auto fields = restart_fields(s, energy_eq.get());
   if (static_cast<int>(list[0]) != b.nglobal[0] || static_cast<int>(list[1]) != b.nglobal[1] ||
       static_cast<int>(list[2]) != b.nglobal[2] || static_cast<int>(list[3]) != b.dim ||
       static_cast<std::size_t>(list[8]) != fields.size())
@@ -1073,6 +1182,11 @@ void FixFVMGas::restart(char *buf)
           const std::size_t gi = (b.lo[0] + i) + G[0] * ((b.lo[1] + j) + G[1] * (b.lo[2] + k));
           (*fields[q].f)[b.idx(i, j, k)] = list[kHeader + q * gsize + gi];
         }
+  }
+  if (energy_eq) {
+    heat_to_solids = comm->me == 0 ? list[kHeader + fields.size() * gsize] : 0.0;
+    heat_boundary = list[kHeader + fields.size() * gsize + 1];
+    for (auto *f : {&energy_eq->T, &energy_eq->alpha_prev}) exchange->fill_halo(b, f->data());
   }
   s.alpha = s.alpha_old;
   for (int d = 0; d < b.dim; d++) s.alpha_face[d] = s.alpha_face_old[d];
@@ -1118,6 +1232,7 @@ void FixFVMGas::write_vtk()
     };
     scalar("alpha_g", s.alpha);
     scalar("pressure", s.p);
+    if (energy_eq) scalar("temperature", energy_eq->T);
     fmt::print(fp,
                "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" "
                "format=\"ascii\">\n");
@@ -1143,9 +1258,10 @@ void FixFVMGas::write_vtk()
              "byte_order=\"LittleEndian\">\n<PImageData WholeExtent=\"{}\" GhostLevel=\"0\" "
              "Origin=\"{}\" Spacing=\"{}\">\n<PCellData Scalars=\"alpha_g\" "
              "Vectors=\"velocity\">\n<PDataArray type=\"Float64\" Name=\"alpha_g\"/>\n"
-             "<PDataArray type=\"Float64\" Name=\"pressure\"/>\n<PDataArray type=\"Float64\" "
+             "<PDataArray type=\"Float64\" Name=\"pressure\"/>\n{}<PDataArray type=\"Float64\" "
              "Name=\"velocity\" NumberOfComponents=\"3\"/>\n</PCellData>\n",
-             whole, origin, spacing);
+             whole, origin, spacing,
+             energy_eq ? "<PDataArray type=\"Float64\" Name=\"temperature\"/>\n" : "");
   for (int r = 0; r < comm->nprocs; r++) {
     std::string piece = piece_name(r);
     const auto slash = piece.find_last_of('/');
@@ -1175,4 +1291,181 @@ void FixFVMGas::write_vtk()
 double FixFVMGas::memory_usage()
 {
   return static_cast<double>(solver->block.size) * sizeof(double) * 40;
+}
+
+/* ----------------------------------------------------------------------
+   heat transfer (energy yes): keywords, the gas energy equation, thermo output
+------------------------------------------------------------------------- */
+
+// Parse one heat-transfer keyword at arg[iarg]; returns the number of words used (0: not a
+// heat-transfer keyword).
+int FixFVMGas::energy_keyword(int narg, char **arg, int iarg)
+{
+  const std::string cmd = "fix fvm/gas";
+  const std::string kw = arg[iarg];
+  auto need = [&](int count) {
+    if (iarg + count >= narg) error->all(FLERR, cmd + ": keyword {} needs {} value(s)", kw, count);
+  };
+  auto positive = [&](const char *s) {
+    const double v = utils::numeric(FLERR, s, false, lmp);
+    if (!(v > 0.0)) error->all(FLERR, cmd + ": {} must be > 0", kw);
+    return v;
+  };
+  if (kw == "energy") {
+    need(1);
+    const std::string v = arg[iarg + 1];
+    if (v == "yes")
+      energy = true;
+    else if (v == "no")
+      energy = false;
+    else
+      error->all(FLERR, cmd + ": energy must be yes or no, not {}", v);
+    return 2;
+  }
+  if (kw != "cp_g" && kw != "k_g" && kw != "temp_g" && kw != "c_s" && kw != "temp_bc" &&
+      kw != "temp_patch")
+    return 0;
+  if (first_energy_keyword.empty()) first_energy_keyword = kw;
+  if (kw == "cp_g") {
+    need(1);
+    cp_g = positive(arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "k_g") {
+    need(1);
+    k_g = positive(arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "temp_g") {
+    need(1);
+    temp_g0 = positive(arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "c_s") {
+    need(1);
+    c_s_keyword = positive(arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "temp_bc") {
+    need(2);
+    int f = -1;
+    for (int q = 0; q < 6; q++)
+      if (strcmp(arg[iarg + 1], face_names[q]) == 0) f = q;
+    if (f < 0 || f / 2 >= domain->dimension)
+      error->all(FLERR, cmd + ": temp_bc: unknown face {}", arg[iarg + 1]);
+    if (strcmp(arg[iarg + 2], "adiabatic") == 0) {
+      temp_bc[f].kind = 1;
+    } else {
+      temp_bc[f].kind = 2;
+      temp_bc[f].temp = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(temp_bc[f].temp > 0.0)) error->all(FLERR, cmd + ": temp_bc temperature must be > 0");
+    }
+    return 3;
+  }
+  // temp_patch
+  need(2);
+  const int index = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+  if (index < 1) error->all(FLERR, cmd + ": temp_patch index must be >= 1");
+  const double t = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+  if (!(t > 0.0)) error->all(FLERR, cmd + ": temp_patch temperature must be > 0");
+  temp_patches.emplace_back(index - 1, t);
+  return 3;
+}
+
+void FixFVMGas::create_energy()
+{
+  const std::string cmd = "fix fvm/gas";
+  if (!energy) {
+    if (!first_energy_keyword.empty())
+      error->all(FLERR, cmd + ": keyword {} needs energy yes", first_energy_keyword);
+    return;
+  }
+  if (mode != Mode::sdph)
+    error->all(FLERR, cmd + ": energy yes needs atom_style sdph (the particle temperature)");
+  std::array<sdph::fvm::ThermalBc, 6> tbc;
+  for (int f = 0; f < 6; f++) {
+    const Bc type = static_cast<Bc>(bc_type[f]);
+    tbc[f].temp = temp_g0;
+    if (temp_bc[f].kind == 0) continue;
+    if (type == Bc::outlet || type == Bc::periodic)
+      error->all(FLERR, cmd + ": temp_bc on {}: only wall and inlet faces take a temperature",
+                 face_names[f]);
+    if (temp_bc[f].kind == 1 && type != Bc::wall)
+      error->all(FLERR, cmd + ": temp_bc {} adiabatic: the face is not a wall", face_names[f]);
+    tbc[f].fixed = temp_bc[f].kind == 2 && type == Bc::wall;
+    if (temp_bc[f].kind == 2) tbc[f].temp = temp_bc[f].temp;
+  }
+  std::vector<int> count(6, 0);
+  std::vector<std::pair<int, int>> where;    // patch index -> (face, index on the face)
+  for (const auto &p : patches) where.emplace_back(p.face, count[p.face]++);
+  for (int f = 0; f < 6; f++) tbc[f].patch_temp.assign(count[f], tbc[f].temp);
+  for (const auto &[index, t] : temp_patches) {
+    if (index >= static_cast<int>(patches.size()))
+      error->all(FLERR, cmd + ": temp_patch {}: there are only {} patches", index + 1,
+                 patches.size());
+    tbc[where[index].first].patch_temp[where[index].second] = t;
+  }
+  energy_eq = std::make_unique<sdph::fvm::GasEnergy>(*solver, cp_g, k_g, temp_g0, tbc);
+  size_vector = kVectorSize + 6;
+}
+
+const double *FixFVMGas::pair_c_s() const
+{
+  if (c_s_keyword > 0.0) return nullptr;
+  Pair *pair = force->pair_match("sdph/ktgf", 1);
+  int dm = 0;
+  const double *c = pair ? static_cast<double *>(pair->extract("c_s", dm)) : nullptr;
+  if (!c) error->all(FLERR, "fix fvm/gas: energy yes needs c_s (keyword, or pair sdph/ktgf)");
+  return c;
+}
+
+double FixFVMGas::particle_c_s(int i, const double *c_s_type) const
+{
+  return c_s_type ? c_s_type[atom->type[i]] : c_s_keyword;
+}
+
+// Thermo outputs of energy yes (vector elements 18-23, doc/fix_fvm_gas.rst).
+double FixFVMGas::energy_vector(int n)
+{
+  if (!energy_eq) return 0.0;
+  switch (n) {
+    case 0: {    // mean gas temperature, weighted by gas volume
+      double m[2];
+      energy_eq->local_means(m[0], m[1]);
+      double t[2];
+      MPI_Allreduce(m, t, 2, MPI_DOUBLE, MPI_SUM, world);
+      return t[1] > 0 ? t[0] / t[1] : 0.0;
+    }
+    case 1:      // mean solids temperature, weighted by mass
+    case 4: {    // solids enthalpy sum m c_s T
+      auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+      const double *c_s_type = pair_c_s();
+      double m[3] = {0, 0, 0};
+      for (int i = 0; i < atom->nlocal; i++)
+        if (atom->mask[i] & groupbit) {
+          m[0] += atom->rmass[i] * avec->temp[i];
+          m[1] += atom->rmass[i];
+          m[2] += atom->rmass[i] * particle_c_s(i, c_s_type) * avec->temp[i];
+        }
+      double t[3];
+      MPI_Allreduce(m, t, 3, MPI_DOUBLE, MPI_SUM, world);
+      if (n == 4) return t[2];
+      return t[1] > 0 ? t[0] / t[1] : 0.0;
+    }
+    case 2: {    // heat given to the solids so far
+      double t = 0.0;
+      MPI_Allreduce(&heat_to_solids, &t, 1, MPI_DOUBLE, MPI_SUM, world);
+      return t;
+    }
+    case 3: {    // gas enthalpy (plus the heat deposited for the next gas step)
+      const double e = energy_eq->local_enthalpy();
+      double t = 0.0;
+      MPI_Allreduce(&e, &t, 1, MPI_DOUBLE, MPI_SUM, world);
+      return t;
+    }
+    case 5:
+      return heat_boundary;
+    default:
+      return 0.0;
+  }
 }

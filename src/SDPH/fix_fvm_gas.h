@@ -23,6 +23,7 @@ FixStyle(fvm/gas,FixFVMGas);
 namespace sdph {
 namespace fvm {
   class GasSolver;
+  class GasEnergy;
   class Exchange;
 }    // namespace fvm
 }    // namespace sdph
@@ -107,8 +108,29 @@ class FixFVMGas : public Fix {
   // exactly like unbroken ones.
   double **stored;
   bigint last_force_step;
-  bigint natoms_at_force;    // atom count when the forces were stored
-  static constexpr int kStored = 4;
+  bigint natoms_at_force;              // atom count when the forces were stored
+  static constexpr int kStored = 5;    // force (3), dtheta source, heat into the particle [W]
+
+  // heat transfer (energy yes; doc/fix_fvm_gas.rst "Heat transfer", PHYSICS.md section 6)
+  bool energy;
+  double cp_g, k_g, temp_g0, c_s_keyword;
+  struct ThermalSpec {
+    int kind = 0;    // 0: default, 1: adiabatic wall, 2: temperature
+    double temp = 0.0;
+  };
+  ThermalSpec temp_bc[6];
+  std::vector<std::pair<int, double>> temp_patches;    // (patch index from 0, temperature)
+  std::string first_energy_keyword;
+  std::unique_ptr<sdph::fvm::GasEnergy> energy_eq;
+  double heat_to_solids;    // J given to the particles of this rank (summed on output)
+  double heat_boundary;     // J that entered the gas through the box faces (global)
+  int last_substeps;
+  bool warned_stiff;
+  int energy_keyword(int narg, char **arg, int iarg);
+  void create_energy();
+  const double *pair_c_s() const;
+  double particle_c_s(int i, const double *c_s_type) const;
+  double energy_vector(int n);
 
   void create_grid();
   void update_inlets(bool constants_only = false);

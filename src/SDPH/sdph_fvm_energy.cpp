@@ -1,0 +1,213 @@
+#include "sdph_fvm_energy.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sdph {
+namespace fvm {
+
+  GasEnergy::GasEnergy(const GasSolver &solver, double cp_, double k_, double initial_temp,
+                       const std::array<ThermalBc, 6> &bc_) :
+      s(solver),
+      cp(cp_), k(k_), bc(bc_)
+  {
+    const std::size_t n = s.block.size;
+    T.assign(n, initial_temp);
+    alpha_prev = s.alpha;
+    pending.assign(n, 0.0);
+    energy.assign(n, 0.0);
+    flux_sum.assign(n, 0.0);
+    outflow.assign(n, 0.0);
+    conductance.assign(n, 0.0);
+  }
+
+  double GasEnergy::inlet_temperature(int axis, int side, const double t[2]) const
+  {
+    const FaceBc &f = s.bc[face_id(axis, side)];
+    const ThermalBc &tb = bc[face_id(axis, side)];
+    const int ntan = s.block.dim - 1;
+    for (std::size_t p = 0; p < f.patches.size(); p++) {
+      bool inside = true;
+      for (int a = 0; a < ntan; a++)
+        if (t[a] < f.patches[p].lo[a] || t[a] >= f.patches[p].hi[a]) inside = false;
+      // the first patch that holds the point, as GasSolver::inlet_velocity
+      if (inside) return p < tb.patch_temp.size() ? tb.patch_temp[p] : tb.temp;
+    }
+    return tb.temp;
+  }
+
+  void GasEnergy::update_ghosts()
+  {
+    // Only the halo between ranks (and periodic images) is needed: the boundary faces are
+    // treated explicitly in step(), and the particle stencils use existing cells only.
+    s.ex.fill_halo(s.block, T.data());
+  }
+
+  double GasEnergy::local_enthalpy() const
+  {
+    const Block &b = s.block;
+    const double c = s.gas.rho * cp * b.cell_volume();
+    double e = 0.0;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          e += c * alpha_prev[q] * T[q] + pending[q];
+        }
+    return e;
+  }
+
+  void GasEnergy::local_means(double &alpha_v_t, double &alpha_v) const
+  {
+    const Block &b = s.block;
+    alpha_v_t = alpha_v = 0.0;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          alpha_v_t += alpha_prev[q] * b.cell_volume() * T[q];
+          alpha_v += alpha_prev[q] * b.cell_volume();
+        }
+  }
+
+  EnergyReport GasEnergy::step(double dt)
+  {
+    const Block &b = s.block;
+    const double V = b.cell_volume(), rho = s.gas.rho;
+    EnergyReport rep;
+
+    // Heat flux [W] along +d through face slot f of axis d (between cells f - s_d and f), at
+    // the current T; sets `out_low` / `out_high` to the coefficients [W/K] with which the
+    // flux draws on the low / high cell's own temperature (for the stability limit).  The
+    // second return value tells whether the face is a global boundary face.
+    auto face_flux = [&](int d, int i, int j, int kk, double alpha_low, double alpha_high,
+                         double &draw_low, double &draw_high, bool &boundary) {
+      const int sd = b.stride[d];
+      const std::size_t f = b.idx(i, j, kk);
+      const double area = V / b.h[d];
+      const double F = rho * s.alpha_face[d][f] * s.u[d][f] * area;    // kg/s along +d
+      const int ijk[3] = {i, j, kk};
+      const bool low_edge = !b.periodic[d] && b.at_low(d) && ijk[d] == 0;
+      const bool high_edge = !b.periodic[d] && b.at_high(d) && ijk[d] == b.n[d];
+      draw_low = draw_high = 0.0;
+      boundary = low_edge || high_edge;
+      if (!boundary) {
+        const double g = 0.5 * (alpha_low + alpha_high) * k * area / b.h[d];
+        draw_low = (F > 0 ? cp * F : 0.0) + g;
+        draw_high = (F < 0 ? -cp * F : 0.0) + g;
+        const double tup = F > 0 ? T[f - sd] : T[f];
+        return cp * F * tup - g * (T[f] - T[f - sd]);
+      }
+      const int side = low_edge ? 0 : 1;
+      const std::size_t inside = low_edge ? f : f - sd;
+      const double alpha_in = low_edge ? alpha_high : alpha_low;
+      const FaceBc &fb = s.bc[face_id(d, side)];
+      const ThermalBc &tb = bc[face_id(d, side)];
+      const bool inflow = low_edge ? F > 0 : F < 0;
+      double flux = 0.0, draw = inflow ? 0.0 : std::fabs(cp * F);
+      if (fb.type == Bc::inlet && inflow) {
+        const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
+        const double tan[2] = {b.origin[t0] + (b.lo[t0] + ijk[t0] + 0.5) * b.h[t0],
+                               b.origin[t1] + (b.lo[t1] + ijk[t1] + 0.5) * b.h[t1]};
+        flux = cp * F * inlet_temperature(d, side, tan);
+      } else {
+        flux = cp * F * T[inside];    // outflow, or zero-gradient backflow at an outlet
+        if (inflow) draw = 0.0;
+      }
+      if (fb.type == Bc::wall && tb.fixed) {
+        // conduction through the half cell between the wall and the cell centre
+        const double g = alpha_in * k * area / (0.5 * b.h[d]);
+        const double q_in = g * (tb.temp - T[inside]);    // W into the domain
+        flux += low_edge ? q_in : -q_in;
+        draw += g;
+      }
+      if (low_edge)
+        draw_high = draw;
+      else
+        draw_low = draw;
+      return flux;
+    };
+
+    // sub-steps: every cell keeps >= 10 % weight on its own old temperature
+    double worst = 0.0;
+    std::fill(outflow.begin(), outflow.end(), 0.0);
+    for (int d = 0; d < b.dim; d++) {
+      const int sd = b.stride[d];
+      int hi[3] = {b.n[0], b.n[1], b.n[2]};
+      hi[d] = b.n[d] + 1;    // low faces of the owned cells and the high face of the last
+      for (int kk = 0; kk < hi[2]; kk++)
+        for (int j = 0; j < hi[1]; j++)
+          for (int i = 0; i < hi[0]; i++) {
+            const std::size_t f = b.idx(i, j, kk);
+            double dl, dh;
+            bool boundary;
+            const double al = std::min(alpha_prev[f - sd], s.alpha[f - sd]);
+            const double ah = std::min(alpha_prev[f], s.alpha[f]);
+            face_flux(d, i, j, kk, al, ah, dl, dh, boundary);
+            outflow[f - sd] += dl;
+            outflow[f] += dh;
+          }
+    }
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          const double cap = rho * cp * V * std::min(alpha_prev[q], s.alpha[q]);
+          worst = std::max(worst, dt * outflow[q] / cap);
+        }
+    worst = s.ex.max(worst);
+    const int nsub = std::max(1, static_cast<int>(std::ceil(worst / 0.9)));
+    rep.substeps = nsub;
+    const double h = dt / nsub;
+
+    double sums[2] = {0.0, 0.0};    // boundary heat, deposited heat
+    for (int m = 0; m < nsub; m++) {
+      const double w0 = static_cast<double>(m) / nsub, w1 = static_cast<double>(m + 1) / nsub;
+      update_ghosts();
+      std::fill(flux_sum.begin(), flux_sum.end(), 0.0);
+      for (int d = 0; d < b.dim; d++) {
+        const int sd = b.stride[d];
+        int hi[3] = {b.n[0], b.n[1], b.n[2]};
+        hi[d] = b.n[d] + 1;
+        for (int kk = 0; kk < hi[2]; kk++)
+          for (int j = 0; j < hi[1]; j++)
+            for (int i = 0; i < hi[0]; i++) {
+              const std::size_t f = b.idx(i, j, kk);
+              const int ijk[3] = {i, j, kk};
+              double dl, dh;
+              bool boundary;
+              auto alpha_at = [&](std::size_t q) {
+                return alpha_prev[q] + w1 * (s.alpha[q] - alpha_prev[q]);
+              };
+              const double H =
+                  face_flux(d, i, j, kk, alpha_at(f - sd), alpha_at(f), dl, dh, boundary);
+              // a face shared with the next rank is evaluated by both with the same data;
+              // each adds it to its own cell only
+              if (ijk[d] > 0) flux_sum[f - sd] -= H;
+              if (ijk[d] < b.n[d]) flux_sum[f] += H;
+              if (boundary) sums[0] += (ijk[d] == 0 ? H : -H) * h;
+            }
+      }
+      for (int kk = 0; kk < b.n[2]; kk++)
+        for (int j = 0; j < b.n[1]; j++)
+          for (int i = 0; i < b.n[0]; i++) {
+            const std::size_t q = b.idx(i, j, kk);
+            const double a0 = alpha_prev[q] + w0 * (s.alpha[q] - alpha_prev[q]);
+            const double a1 = alpha_prev[q] + w1 * (s.alpha[q] - alpha_prev[q]);
+            const double share = pending[q] / nsub;
+            if (m == 0) sums[1] += pending[q];
+            const double e = rho * cp * V * a0 * T[q] + h * flux_sum[q] + share;
+            T[q] = e / (rho * cp * V * a1);
+          }
+    }
+    s.ex.sum(sums, 2);
+    rep.boundary_heat = sums[0];
+    rep.deposited_heat = sums[1];
+    std::fill(pending.begin(), pending.end(), 0.0);
+    alpha_prev = s.alpha;
+    update_ghosts();
+    return rep;
+  }
+
+}    // namespace fvm
+}    // namespace sdph
