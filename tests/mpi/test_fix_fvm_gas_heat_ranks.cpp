@@ -1,0 +1,122 @@
+// fix fvm/gas energy yes on 1 and 2 ranks: gas and particle temperatures and the enthalpy
+// balance agree (grid split along x and along y), and the total enthalpy balance holds on
+// 2 ranks (change = heat through the inlet and outlet, to round-off).
+#include "lammps_fixture.h"
+
+#include "fix.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sdph_test;
+
+namespace {
+
+const char *build_scene = R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary f f p
+region box block 0 0.12 0 0.24 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+region bed block 0.01 0.11 0.01 0.1 -0.001 0.001 units box
+create_atoms 1 region bed
+variable vx atom 0.05*sin(5*id)
+variable t atom 290+5*cos(3*id)
+set_sdph all dmean 1e-3 dvar 0 rho 1500 mass 0.08 theta 1e-4 temp v_t
+velocity all set v_vx 0.0 0
+)";
+
+const char *run_script = R"(
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+fix g all gravity 9.81 vector 0 -1 0
+fix gas all fvm/gas cells 12 24 rho_s 3060 tol 1e-10 iterations 1000 gravity 0 -9.81 0 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.05 0.07 2.0 energy yes c_s 800 temp_g 290 temp_bc ylo 300 temp_patch 1 400 temp_bc xlo 350 every 2
+fix nve all sdph
+fix 2d all enforce2d
+run 40
+)";
+
+double fix_vector(LAMMPS_NS::LAMMPS *lmp, int i)
+{
+  return lmp->modify->fix[lmp->modify->find_fix("gas")]->compute_vector(i);
+}
+
+void compare(const std::string &name, const std::string &procs)
+{
+  ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
+  const std::string dir = scratch_dir("fvm_heat_ranks_" + name);
+  const std::string data = dir + "/bed.data";
+  {
+    auto builder = make_lammps(MPI_COMM_SELF);
+    commands(builder.get(), build_scene);
+    if (world_rank() == 0) commands(builder.get(), "write_data " + data);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  auto read = [&](const std::string &p) {
+    return "units si\ndimension 2\natom_style sdph\natom_modify map array\nboundary f f p\n" + p +
+        "read_data " + data + "\n";
+  };
+  auto serial = make_lammps(MPI_COMM_SELF);
+  commands(serial.get(), read("") + run_script);
+  auto parallel = make_lammps(MPI_COMM_WORLD);
+  commands(parallel.get(), read(procs) + run_script);
+
+  const auto one = gather_atoms(serial.get(), {"temp"});
+  const auto two = gather_atoms(parallel.get(), {"temp"});
+  ASSERT_EQ(one.size(), two.size());
+  double worst = 0.0;
+  for (const auto &[id, v] : one) worst = std::max(worst, std::fabs(v[0] - two.at(id)[0]));
+  const double tg1 = fix_vector(serial.get(), 17), tg2 = fix_vector(parallel.get(), 17);
+  const double q1 = fix_vector(serial.get(), 19), q2 = fix_vector(parallel.get(), 19);
+  const double b1 = fix_vector(serial.get(), 22), b2 = fix_vector(parallel.get(), 22);
+  if (world_rank() == 0)
+    std::printf("[ heat ranks %s ] particle T max diff %.3e K, mean gas T %.8f / %.8f K, heat to "
+                "solids %.8e / %.8e J, boundary heat %.8e / %.8e J\n",
+                name.c_str(), worst, tg1, tg2, q1, q2, b1, b2);
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_NEAR(tg1, tg2, 1e-8);
+  EXPECT_NEAR(q1, q2, 1e-8 * std::fabs(q1));
+  EXPECT_NEAR(b1, b2, 1e-8 * std::fabs(b1));
+  EXPECT_GT(tg1, 290.5) << "hot inlet gas must warm the box";
+}
+
+}    // namespace
+
+TEST(FixFvmGasHeatRanks, SplitAlongXMatchesOneRank)
+{
+  compare("x", "processors 2 1 1\n");
+}
+
+TEST(FixFvmGasHeatRanks, SplitAlongYMatchesOneRank)
+{
+  compare("y", "processors 1 2 1\n");
+}
+
+// Total enthalpy of gas and solids on 2 ranks changes by exactly the heat carried through
+// the box faces (inlet, outlet, the hot wall).
+TEST(FixFvmGasHeatRanks, EnthalpyBalanceOnTwoRanks)
+{
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp.get(), std::string("processors 1 2 1\n") + build_scene);
+  commands(lmp.get(),
+           std::string(run_script).replace(std::string(run_script).find("run 40"), 6, "run 0"));
+  const double h0 = fix_vector(lmp.get(), 20) + fix_vector(lmp.get(), 21);
+  const double b0 = fix_vector(lmp.get(), 22);
+  commands(lmp.get(), "run 41");
+  const double h1 = fix_vector(lmp.get(), 20) + fix_vector(lmp.get(), 21);
+  const double b1 = fix_vector(lmp.get(), 22);
+  if (world_rank() == 0)
+    std::printf("[ heat ranks balance ] enthalpy change %.10e J, boundary heat %.10e J, "
+                "mismatch %.3e (total %.6e J)\n",
+                h1 - h0, b1 - b0, (h1 - h0) - (b1 - b0), h0);
+  EXPECT_NEAR(h1 - h0, b1 - b0, 1e-10 * h0);
+  EXPECT_GT(std::fabs(b1 - b0), 1.0);
+}
