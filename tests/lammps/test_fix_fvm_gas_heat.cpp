@@ -340,3 +340,53 @@ pair_coeff * *
   EXPECT_NE(message("energy yes").find("energy yes needs c_s"), std::string::npos);
   EXPECT_EQ(message("energy yes c_s 800 temp_bc ylo 400"), "");
 }
+
+// A run split by write_restart / read_restart (between two gas steps, with heat waiting in
+// the cells) continues exactly like the unbroken run: T_g, the waiting heat, the per-atom
+// exchange of the last step and the heat totals are in the restart file.
+TEST(FixFvmGasHeat, RestartSplitRunMatchesUnbrokenRun)
+{
+  const std::string scene = R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+region box block 0 0.1 0 0.15 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+region blob block 0.02 0.08 0.02 0.07 -0.001 0.001 units box
+create_atoms 1 region blob
+variable vx atom 0.1*sin(5*id)
+variable t atom 300+10*sin(3*id)
+set_sdph all dmean 1e-3 dvar 0 rho 1500 mass 0.08 theta 1e-4 temp v_t
+velocity all set v_vx 0.1 0
+)";
+  const std::string run = R"(
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+fix gas all fvm/gas cells 10 15 every 2 rho_s 3060 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.04 0.06 1.5 energy yes c_s 800 temp_g 300 temp_bc ylo 320 temp_patch 1 400
+fix int all sdph
+fix 2d all enforce2d
+)";
+  const std::string dir = scratch_dir("fvm_heat_restart");
+  auto whole = make_lammps();
+  commands(whole.get(), scene + run + "run 61");
+  auto first = make_lammps();
+  commands(first.get(), scene + run + "run 31\nwrite_restart " + dir + "/heat.restart");
+  auto second = make_lammps();
+  commands(second.get(), "read_restart " + dir + "/heat.restart\n" + run + "run 30");
+  const auto a = gather_atoms(whole.get(), {"temp", "x"});
+  const auto b = gather_atoms(second.get(), {"temp", "x"});
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto &[id, f] : a)
+    for (size_t k = 0; k < f.size(); k++)
+      EXPECT_NEAR(b.at(id)[k], f[k], 1e-12 * std::fabs(f[k])) << "atom " << id << " field " << k;
+  for (int i : {kGasT, kSolidsT, kHeatToSolids, kGasH, kSolidsH, kBoundaryHeat}) {
+    const double va = fix_vector(whole.get(), "gas", i), vb = fix_vector(second.get(), "gas", i);
+    EXPECT_NEAR(vb, va, 1e-11 * std::max(std::fabs(va), 1e-3)) << "vector " << i;
+  }
+  EXPECT_GT(fix_vector(whole.get(), "gas", kGasT), 300.01);
+}
