@@ -520,7 +520,19 @@ void FixFVMGas::init()
       error->all(FLERR, "fix fvm/gas: the box changed since the grid was made");
   if (mode == Mode::sdph && rho_s_keyword <= 0.0 && !force->pair_match("sdph/ktgf", 1))
     error->all(FLERR, "fix fvm/gas: atom_style sdph needs rho_s (keyword, or pair sdph/ktgf)");
-  if (energy_eq) pair_c_s();    // energy yes: c_s from the keyword or pair sdph/ktgf
+  if (energy_eq) {
+    pair_c_s();    // energy yes: c_s from the keyword or pair sdph/ktgf
+    auto check = [&](const ThermalSpec &t, const std::string &where) {
+      if (t.variable.empty()) return;
+      const int iv = input->variable->find(t.variable.c_str());
+      if (iv < 0 || !input->variable->equalstyle(iv))
+        error->all(FLERR, "fix fvm/gas: {}: variable {} is not an equal-style variable", where,
+                   t.variable);
+    };
+    for (int f = 0; f < 6; f++) check(temp_bc[f], std::string("temp_bc ") + face_names[f]);
+    for (const auto &[index, spec] : temp_patches)
+      check(spec, "temp_patch " + std::to_string(index + 1));
+  }
   for (int f = 0; f < 6; f++)
     if (!bc_velocity[f].variable.empty()) {
       const int iv = input->variable->find(bc_velocity[f].variable.c_str());
@@ -813,6 +825,7 @@ void FixFVMGas::couple(bool allow_solve)
     have_state = true;
     check_finite("after the gas step");
     if (energy_eq) {
+      update_inlet_temperatures(false);
       const sdph::fvm::EnergyReport er = energy_eq->step(dt * nevery);
       heat_boundary += er.boundary_heat;
       last_substeps = er.substeps;
@@ -1355,6 +1368,9 @@ int FixFVMGas::energy_keyword(int narg, char **arg, int iarg)
       error->all(FLERR, cmd + ": temp_bc: unknown face {}", arg[iarg + 1]);
     if (strcmp(arg[iarg + 2], "adiabatic") == 0) {
       temp_bc[f].kind = 1;
+    } else if (utils::strmatch(arg[iarg + 2], "^v_")) {
+      temp_bc[f].kind = 2;
+      temp_bc[f].variable = arg[iarg + 2] + 2;
     } else {
       temp_bc[f].kind = 2;
       temp_bc[f].temp = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
@@ -1366,9 +1382,15 @@ int FixFVMGas::energy_keyword(int narg, char **arg, int iarg)
   need(2);
   const int index = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
   if (index < 1) error->all(FLERR, cmd + ": temp_patch index must be >= 1");
-  const double t = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-  if (!(t > 0.0)) error->all(FLERR, cmd + ": temp_patch temperature must be > 0");
-  temp_patches.emplace_back(index - 1, t);
+  ThermalSpec spec;
+  spec.kind = 2;
+  if (utils::strmatch(arg[iarg + 2], "^v_")) {
+    spec.variable = arg[iarg + 2] + 2;
+  } else {
+    spec.temp = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+    if (!(spec.temp > 0.0)) error->all(FLERR, cmd + ": temp_patch temperature must be > 0");
+  }
+  temp_patches.emplace_back(index - 1, spec);
   return 3;
 }
 
@@ -1392,21 +1414,50 @@ void FixFVMGas::create_energy()
                  face_names[f]);
     if (temp_bc[f].kind == 1 && type != Bc::wall)
       error->all(FLERR, cmd + ": temp_bc {} adiabatic: the face is not a wall", face_names[f]);
+    if (!temp_bc[f].variable.empty() && type != Bc::inlet)
+      error->all(FLERR, cmd + ": temp_bc {}: a variable temperature needs an inlet face",
+                 face_names[f]);
     tbc[f].fixed = temp_bc[f].kind == 2 && type == Bc::wall;
     if (temp_bc[f].kind == 2) tbc[f].temp = temp_bc[f].temp;
   }
   std::vector<int> count(6, 0);
-  std::vector<std::pair<int, int>> where;    // patch index -> (face, index on the face)
-  for (const auto &p : patches) where.emplace_back(p.face, count[p.face]++);
+  patch_where.clear();
+  for (const auto &p : patches) patch_where.emplace_back(p.face, count[p.face]++);
   for (int f = 0; f < 6; f++) tbc[f].patch_temp.assign(count[f], tbc[f].temp);
-  for (const auto &[index, t] : temp_patches) {
-    if (index >= static_cast<int>(patches.size()))
-      error->all(FLERR, cmd + ": temp_patch {}: there are only {} patches", index + 1,
+  for (const auto &tp : temp_patches)
+    if (tp.first >= static_cast<int>(patches.size()))
+      error->all(FLERR, cmd + ": temp_patch {}: there are only {} patches", tp.first + 1,
                  patches.size());
-    tbc[where[index].first].patch_temp[where[index].second] = t;
-  }
   energy_eq = std::make_unique<sdph::fvm::GasEnergy>(*solver, cp_g, k_g, temp_g0, tbc);
+  update_inlet_temperatures(true);
   size_vector = kVectorSize + 6;
+}
+
+// Inlet and patch temperatures from their constants, or (on gas steps) their equal-style
+// variables.
+void FixFVMGas::update_inlet_temperatures(bool constants_only)
+{
+  auto value = [&](const ThermalSpec &t, const std::string &where) {
+    if (t.variable.empty()) return t.temp;
+    if (constants_only) return temp_g0;
+    const int iv = input->variable->find(t.variable.c_str());
+    if (iv < 0 || !input->variable->equalstyle(iv))
+      error->all(FLERR, "fix fvm/gas: {}: variable {} is not an equal-style variable", where,
+                 t.variable);
+    const double v = input->variable->compute_equal(iv);
+    if (!(v > 0.0) || !std::isfinite(v))
+      error->all(FLERR, "fix fvm/gas: {}: temperature v_{} = {} is not > 0", where, t.variable, v);
+    return v;
+  };
+  for (int f = 0; f < 6; f++)
+    if (temp_bc[f].kind == 2)
+      energy_eq->bc[f].temp = value(temp_bc[f], std::string("temp_bc ") + face_names[f]);
+  for (int f = 0; f < 6; f++)    // patches without their own temperature follow the face
+    std::fill(energy_eq->bc[f].patch_temp.begin(), energy_eq->bc[f].patch_temp.end(),
+              energy_eq->bc[f].temp);
+  for (const auto &[index, spec] : temp_patches)
+    energy_eq->bc[patch_where[index].first].patch_temp[patch_where[index].second] =
+        value(spec, "temp_patch " + std::to_string(index + 1));
 }
 
 const double *FixFVMGas::pair_c_s() const

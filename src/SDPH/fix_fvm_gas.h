@@ -117,9 +117,11 @@ class FixFVMGas : public Fix {
   struct ThermalSpec {
     int kind = 0;    // 0: default, 1: adiabatic wall, 2: temperature
     double temp = 0.0;
+    std::string variable;    // v_name: equal-style variable evaluated on gas steps
   };
   ThermalSpec temp_bc[6];
-  std::vector<std::pair<int, double>> temp_patches;    // (patch index from 0, temperature)
+  std::vector<std::pair<int, ThermalSpec>> temp_patches;    // (patch index from 0, temperature)
+  std::vector<std::pair<int, int>> patch_where;             // patch index -> (face, index)
   std::string first_energy_keyword;
   std::unique_ptr<sdph::fvm::GasEnergy> energy_eq;
   double heat_to_solids;    // J given to the particles of this rank (summed on output)
@@ -128,6 +130,7 @@ class FixFVMGas : public Fix {
   bool warned_stiff;
   int energy_keyword(int narg, char **arg, int iarg);
   void create_energy();
+  void update_inlet_temperatures(bool constants_only);
   const double *pair_c_s() const;
   double particle_c_s(int i, const double *c_s_type) const;
   double energy_vector(int n);

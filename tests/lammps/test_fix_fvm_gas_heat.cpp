@@ -338,6 +338,11 @@ pair_coeff * *
   EXPECT_NE(message("energy maybe").find("fix fvm/gas: energy must be yes or no"),
             std::string::npos);
   EXPECT_NE(message("energy yes").find("energy yes needs c_s"), std::string::npos);
+  EXPECT_NE(message("energy yes c_s 800 temp_bc ylo v_none").find("temp_bc ylo: variable none"),
+            std::string::npos);
+  EXPECT_NE(
+      message("energy yes c_s 800 bc yhi wall temp_bc yhi v_none").find("needs an inlet face"),
+      std::string::npos);
   EXPECT_EQ(message("energy yes c_s 800 temp_bc ylo 400"), "");
 }
 
@@ -367,7 +372,8 @@ pair_style zero 0.01
 pair_coeff * *
 neighbor 0.002 bin
 timestep 1e-4
-fix gas all fvm/gas cells 10 15 every 2 rho_s 3060 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.04 0.06 1.5 energy yes c_s 800 temp_g 300 temp_bc ylo 320 temp_patch 1 400
+variable tjet equal 320+80*(step>20)
+fix gas all fvm/gas cells 10 15 every 2 rho_s 3060 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.04 0.06 1.5 energy yes c_s 800 temp_g 300 temp_bc ylo 320 temp_patch 1 v_tjet
 fix int all sdph
 fix 2d all enforce2d
 )";
