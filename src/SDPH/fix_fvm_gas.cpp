@@ -145,7 +145,7 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
     stored(nullptr), last_force_step(-1), natoms_at_force(-1), energy(false), cp_g(1006.43),
     k_g(0.0242), temp_g0(293.15), c_s_keyword(-1.0), heat_to_solids(0.0), heat_boundary(0.0),
-    last_substeps(0), warned_stiff(false)
+    last_substeps(0)
 {
   const std::string cmd = "fix fvm/gas";
   restart_global = 1;
@@ -733,15 +733,22 @@ void FixFVMGas::couple(bool allow_solve)
     for (int d = 0; d < 3; d++) pc.vstar[d] = v[i][d] + dt * f[i][d] / rmass[i];
   }
 
-  // 2b. gas-solids heat (energy yes): Q = h_gs V_s / alpha_s (T_g - T_s) [W] into particle i
-  // (T1-18/19).  Over a step fix sdph gives the particle dt/2 (Q_prev + Q) (trapezoidal
-  // rule); exactly that energy is taken from the gas cells, with the particle's weights.
+  // 2b. gas-solids heat (energy yes): Q = G (T_g - T_s) [W] into particle i, with
+  // G = h_gs V_s / alpha_s (T1-18/19).  Over a step fix sdph gives the particle
+  // dt/2 (Q_prev + Q) (trapezoidal rule); exactly that energy is taken from the gas cells,
+  // with the particle's weights.  The gas side is exponential: G is reduced to
+  // G (1 - exp(-x)) / x, x = dt_gas S, S = sum G / (alpha_g rho_g c_p V) the exchange rate of
+  // the cells (interpolated to the particle), which is the exact relaxation of the gas
+  // towards solids of fixed temperature over the gas step: fine dense grains (x >> 1) then
+  // neither destabilise the explicit gas update nor overshoot the solids temperature; G is
+  // unchanged where x << 1 (second order in x).
   std::vector<double> heat_now;
   const double *c_s_type = energy_eq ? pair_c_s() : nullptr;
   if (energy_eq) {
     const double pr = sdph::prandtl_number(cp_g, mu_g, k_g);
     heat_now.resize(pcs.size());
-    if (gas_step) std::fill(work_s.begin(), work_s.end(), 0.0);
+    std::vector<double> conductance(pcs.size()), gas_temp(pcs.size());
+    std::fill(work_s.begin(), work_s.end(), 0.0);
     for (std::size_t n = 0; n < pcs.size(); n++) {
       const auto &pc = pcs[n];
       const int i = pc.i;
@@ -755,36 +762,26 @@ void FixFVMGas::couple(bool allow_solve)
       const double re = rho_g * d * std::sqrt(slip2) / mu_g;
       const double nu = sdph::gunn_nusselt(ag, re, pr);
       // h_gs V_s / alpha_s = 6 k_g alpha_g Nu V_s / d^2 (no 1/alpha_s singularity)
-      const double g = 6.0 * k_g * ag * nu * pc.vs / (d * d);
-      const double tg = sdph::fvm::interpolate(b, pc.cell, energy_eq->T);
-      heat_now[n] = g * (tg - avec->temp[i]);
+      conductance[n] = 6.0 * k_g * ag * nu * pc.vs / (d * d);
+      gas_temp[n] = sdph::fvm::interpolate(b, pc.cell, energy_eq->T);
+      sdph::fvm::deposit(b, pc.cell, conductance[n], work_s);
+    }
+    exchange->add_halo(b, work_s.data());
+    for (int k = 0; k < b.n[2]; k++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t c = b.idx(i, j, k);
+          work_s[c] /= s.alpha[c] * rho_g * cp_g * vcell;    // exchange rate S [1/s]
+        }
+    exchange->fill_halo(b, work_s.data());
+    for (std::size_t n = 0; n < pcs.size(); n++) {
+      const int i = pcs[n].i;
+      const double x = dt * nevery * sdph::fvm::interpolate(b, pcs[n].cell, work_s);
+      const double relax = x > 1e-6 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
+      heat_now[n] = conductance[n] * relax * (gas_temp[n] - avec->temp[i]);
       if (!std::isfinite(heat_now[n]))
         error->one(FLERR, "fix fvm/gas: non-finite gas-solids heat on atom {} at step {}",
                    atom->tag[i], step);
-      if (gas_step) {
-        // stiffness of the explicit exchange on the gas side: sum G dt / (alpha rho c_p V)
-        sdph::fvm::deposit(b, pc.cell, g, work_s);
-      }
-    }
-    if (gas_step && !warned_stiff) {
-      exchange->add_halo(b, work_s.data());
-      double worst = 0.0;
-      for (int k = 0; k < b.n[2]; k++)
-        for (int j = 0; j < b.n[1]; j++)
-          for (int i = 0; i < b.n[0]; i++) {
-            const std::size_t c = b.idx(i, j, k);
-            worst = std::max(worst, dt * nevery * work_s[c] / (s.alpha[c] * rho_g * cp_g * vcell));
-          }
-      worst = exchange->max(worst);
-      if (worst > 1.0) {
-        warned_stiff = true;
-        if (comm->me == 0)
-          error->warning(FLERR,
-                         "fix fvm/gas: gas-solids heat exchange is explicit on the gas side and "
-                         "the gas step is {:.3g} x its relaxation time (keep it below 1: "
-                         "smaller timestep or every)",
-                         worst);
-      }
     }
     if (allow_solve) {
       std::vector<double> &pend = energy_eq->pending;

@@ -127,7 +127,6 @@ class FixFVMGas : public Fix {
   double heat_to_solids;    // J given to the particles of this rank (summed on output)
   double heat_boundary;     // J that entered the gas through the box faces (global)
   int last_substeps;
-  bool warned_stiff;
   int energy_keyword(int narg, char **arg, int iarg);
   void create_energy();
   void update_inlet_temperatures(bool constants_only);
