@@ -734,20 +734,20 @@ void FixFVMGas::couple(bool allow_solve)
   }
 
   // 2b. gas-solids heat (energy yes): Q = G (T_g - T_s) [W] into particle i, with
-  // G = h_gs V_s / alpha_s (T1-18/19).  Over a step fix sdph gives the particle
-  // dt/2 (Q_prev + Q) (trapezoidal rule); exactly that energy is taken from the gas cells,
-  // with the particle's weights.  The gas side is exponential: G is reduced to
-  // G (1 - exp(-x)) / x, x = dt_gas S, S = sum G / (alpha_g rho_g c_p V) the exchange rate of
-  // the cells (interpolated to the particle), which is the exact relaxation of the gas
-  // towards solids of fixed temperature over the gas step: fine dense grains (x >> 1) then
-  // neither destabilise the explicit gas update nor overshoot the solids temperature; G is
-  // unchanged where x << 1 (second order in x).
+  // G = h_gs V_s / alpha_s (T1-18/19), T_g taken cell by cell over the particle's stencil.
+  // Over a step fix sdph gives the particle dt/2 (Q_prev + Q) (trapezoidal rule); exactly
+  // that energy is taken from the gas cells (the Q half from each cell by its own share, the
+  // Q_prev half with the particle's weights).  On the gas side G is reduced to
+  // G (1 - exp(-x)) / x, x = dt_gas S_c, S_c = sum G / (alpha_g rho_g c_p V) the exchange
+  // rate of the cell: the exact relaxation of the gas towards solids of fixed temperature
+  // over the gas step, so that fine dense grains (x >> 1) neither destabilise the explicit
+  // gas update nor overshoot; G is unchanged where x << 1 (second order in x).
   std::vector<double> heat_now;
   const double *c_s_type = energy_eq ? pair_c_s() : nullptr;
   if (energy_eq) {
     const double pr = sdph::prandtl_number(cp_g, mu_g, k_g);
     heat_now.resize(pcs.size());
-    std::vector<double> conductance(pcs.size()), gas_temp(pcs.size());
+    std::vector<double> conductance(pcs.size());
     std::fill(work_s.begin(), work_s.end(), 0.0);
     for (std::size_t n = 0; n < pcs.size(); n++) {
       const auto &pc = pcs[n];
@@ -763,7 +763,6 @@ void FixFVMGas::couple(bool allow_solve)
       const double nu = sdph::gunn_nusselt(ag, re, pr);
       // h_gs V_s / alpha_s = 6 k_g alpha_g Nu V_s / d^2 (no 1/alpha_s singularity)
       conductance[n] = 6.0 * k_g * ag * nu * pc.vs / (d * d);
-      gas_temp[n] = sdph::fvm::interpolate(b, pc.cell, energy_eq->T);
       sdph::fvm::deposit(b, pc.cell, conductance[n], work_s);
     }
     exchange->add_halo(b, work_s.data());
@@ -774,20 +773,38 @@ void FixFVMGas::couple(bool allow_solve)
           work_s[c] /= s.alpha[c] * rho_g * cp_g * vcell;    // exchange rate S [1/s]
         }
     exchange->fill_halo(b, work_s.data());
+    // Q_i = sum_c w_ic G_i r_c (T_c - T_s,i): each cell c of the particle's stencil gives
+    // heat according to its own temperature (a cell at the solids temperature gives none,
+    // which keeps T_g bounded next to a hot jet); r_c = (1 - exp(-x_c)) / x_c
+    std::vector<double> &pend = energy_eq->pending;
     for (std::size_t n = 0; n < pcs.size(); n++) {
+      const auto &st = pcs[n].cell;
       const int i = pcs[n].i;
-      const double x = dt * nevery * sdph::fvm::interpolate(b, pcs[n].cell, work_s);
-      const double relax = x > 1e-6 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
-      heat_now[n] = conductance[n] * relax * (gas_temp[n] - avec->temp[i]);
-      if (!std::isfinite(heat_now[n]))
+      double q = 0.0;
+      for (int k = 0; k < st.ax[2].count; k++)
+        for (int j = 0; j < st.ax[1].count; j++) {
+          const double wjk = st.ax[2].w[k] * st.ax[1].w[j];
+          const std::size_t base = b.idx(st.ax[0].first, st.ax[1].first + j, st.ax[2].first + k);
+          for (int m = 0; m < st.ax[0].count; m++) {
+            const std::size_t c = base + m;
+            const double x = dt * nevery * work_s[c];
+            const double relax = x > 1e-6 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
+            const double qc =
+                wjk * st.ax[0].w[m] * conductance[n] * relax * (energy_eq->T[c] - avec->temp[i]);
+            q += qc;
+            if (allow_solve) pend[c] -= 0.5 * dt * qc;
+          }
+        }
+      heat_now[n] = q;
+      if (!std::isfinite(q))
         error->one(FLERR, "fix fvm/gas: non-finite gas-solids heat on atom {} at step {}",
                    atom->tag[i], step);
     }
     if (allow_solve) {
-      std::vector<double> &pend = energy_eq->pending;
+      // the previous step's half, spread with the particle's weights
       for (std::size_t n = 0; n < pcs.size(); n++) {
         const double e = 0.5 * dt * (stored[pcs[n].i][4] + heat_now[n]);
-        sdph::fvm::deposit(b, pcs[n].cell, -e, pend);
+        sdph::fvm::deposit(b, pcs[n].cell, -0.5 * dt * stored[pcs[n].i][4], pend);
         heat_to_solids += e;
       }
       exchange->add_halo(b, pend.data());
