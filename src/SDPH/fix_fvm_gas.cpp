@@ -13,6 +13,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "input.h"
 #include "math_const.h"
 #include "memory.h"
@@ -144,8 +145,8 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     have_state(false), last_gas_step(-1), mass_in_total(0), mass_out_total(0), last_imbalance(0),
     last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
     stored(nullptr), last_force_step(-1), natoms_at_force(-1), energy(false), cp_g(1006.43),
-    k_g(0.0242), temp_g0(293.15), c_s_keyword(-1.0), heat_to_solids(0.0), heat_boundary(0.0),
-    last_substeps(0)
+    k_g(0.0242), temp_g0(293.15), c_s_keyword(-1.0), heat_groupbit(0), heat_to_solids(0.0),
+    heat_boundary(0.0), last_substeps(0)
 {
   const std::string cmd = "fix fvm/gas";
   restart_global = 1;
@@ -763,6 +764,7 @@ void FixFVMGas::couple(bool allow_solve)
       const double nu = sdph::gunn_nusselt(ag, re, pr);
       // h_gs V_s / alpha_s = 6 k_g alpha_g Nu V_s / d^2 (no 1/alpha_s singularity)
       conductance[n] = 6.0 * k_g * ag * nu * pc.vs / (d * d);
+      if (heat_groupbit && !(atom->mask[i] & heat_groupbit)) conductance[n] = 0.0;
       sdph::fvm::deposit(b, pc.cell, conductance[n], work_s);
     }
     exchange->add_halo(b, work_s.data());
@@ -1350,7 +1352,7 @@ int FixFVMGas::energy_keyword(int narg, char **arg, int iarg)
     return 2;
   }
   if (kw != "cp_g" && kw != "k_g" && kw != "temp_g" && kw != "c_s" && kw != "temp_bc" &&
-      kw != "temp_patch")
+      kw != "temp_patch" && kw != "heat_group")
     return 0;
   if (first_energy_keyword.empty()) first_energy_keyword = kw;
   if (kw == "cp_g") {
@@ -1361,6 +1363,13 @@ int FixFVMGas::energy_keyword(int narg, char **arg, int iarg)
   if (kw == "k_g") {
     need(1);
     k_g = positive(arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "heat_group") {
+    need(1);
+    const int ig = group->find(arg[iarg + 1]);
+    if (ig < 0) error->all(FLERR, cmd + ": heat_group {} does not exist", arg[iarg + 1]);
+    heat_groupbit = group->bitmask[ig];
     return 2;
   }
   if (kw == "temp_g") {

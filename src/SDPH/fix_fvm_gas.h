@@ -123,6 +123,7 @@ class FixFVMGas : public Fix {
   std::vector<std::pair<int, ThermalSpec>> temp_patches;    // (patch index from 0, temperature)
   std::vector<std::pair<int, int>> patch_where;             // patch index -> (face, index)
   std::string first_energy_keyword;
+  int heat_groupbit;    // particles that exchange heat with the gas (heat_group, default all)
   std::unique_ptr<sdph::fvm::GasEnergy> energy_eq;
   double heat_to_solids;    // J given to the particles of this rank (summed on output)
   double heat_boundary;     // J that entered the gas through the box faces (global)

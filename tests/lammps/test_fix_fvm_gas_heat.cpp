@@ -396,3 +396,42 @@ fix 2d all enforce2d
   }
   EXPECT_GT(fix_vector(whole.get(), "gas", kGasT), 300.01);
 }
+
+// heat_group: particles outside it (a distributor plate in the gas group for its drag) do
+// not exchange heat; an unknown group is an error.
+TEST(FixFvmGasHeat, HeatGroupLimitsTheExchange)
+{
+  const std::string scene = R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+region box block 0 0.04 0 0.08 -0.001 0.001
+create_box 1 box
+create_atoms 1 single 0.02 0.04 0
+create_atoms 1 single 0.02 0.02 0
+set_sdph all dmean 1e-3 dvar 0 rho 1 temp 300 mass 2.5e-6
+group first id 1
+pair_style zero 0.01
+pair_coeff * *
+timestep 1e-4
+fix int all sdph move no
+)";
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           scene +
+               "fix gas all fvm/gas cells 4 8 rho_s 2500 bc ylo inlet 1.0 bc yhi outlet 0 "
+               "energy yes c_s 8 temp_g 400 temp_bc ylo 400 heat_group first\nrun 50");
+  const auto a = gather_atoms(lmp.get(), {"temp"});
+  EXPECT_GT(a.at(1)[0], 310.0);
+  EXPECT_EQ(a.at(2)[0], 300.0);
+  auto other = make_lammps();
+  commands(other.get(), scene);
+  EXPECT_NE(error_message([&] {
+              commands(other.get(),
+                       "fix gas all fvm/gas cells 4 8 rho_s 2500 energy yes c_s 8 "
+                       "heat_group nothere");
+            }).find("fix fvm/gas: heat_group nothere does not exist"),
+            std::string::npos);
+}
