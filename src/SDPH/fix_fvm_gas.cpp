@@ -582,6 +582,7 @@ void FixFVMGas::setup(int)
     double **f = atom->f;
     auto *avec = mode == Mode::sdph ? dynamic_cast<AtomVecSDPH *>(atom->avec) : nullptr;
     double fsum[3] = {0.0, 0.0, 0.0};
+    const double *c_s_type = energy_eq ? pair_c_s() : nullptr;
     for (int i = 0; i < atom->nlocal; i++) {
       if (!(atom->mask[i] & groupbit)) continue;
       for (int d = 0; d < 3; d++) {
@@ -589,8 +590,7 @@ void FixFVMGas::setup(int)
         fsum[d] += stored[i][d];
       }
       if (avec) avec->dtheta[i] += stored[i][3];
-      if (energy_eq)
-        avec->dtemp[i] += stored[i][4] / (atom->rmass[i] * particle_c_s(i, pair_c_s()));
+      if (energy_eq) avec->dtemp[i] += stored[i][4] / (atom->rmass[i] * particle_c_s(i, c_s_type));
     }
     MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
     return;
