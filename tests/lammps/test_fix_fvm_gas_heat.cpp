@@ -344,6 +344,21 @@ pair_coeff * *
       message("energy yes c_s 800 bc yhi wall temp_bc yhi v_none").find("needs an inlet face"),
       std::string::npos);
   EXPECT_EQ(message("energy yes c_s 800 temp_bc ylo 400"), "");
+  // DEM spheres carry no temperature
+  auto dem = make_lammps();
+  commands(dem.get(), R"(
+units si
+dimension 2
+atom_style sphere
+boundary p f p
+region box block 0 0.04 0 0.08 -0.001 0.001
+create_box 1 box
+create_atoms 1 single 0.02 0.04 0
+)");
+  EXPECT_NE(error_message([&] {
+              commands(dem.get(), "fix gas all fvm/gas cells 4 8 energy yes c_s 800");
+            }).find("fix fvm/gas: energy yes needs atom_style sdph"),
+            std::string::npos);
 }
 
 // A run split by write_restart / read_restart (between two gas steps, with heat waiting in
