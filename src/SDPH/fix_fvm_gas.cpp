@@ -13,6 +13,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "input.h"
 #include "math_const.h"
 #include "memory.h"
@@ -22,7 +23,9 @@
 
 #include "sdph_drag.h"
 #include "sdph_fvm_coupling.h"
+#include "sdph_fvm_energy.h"
 #include "sdph_fvm_solver.h"
+#include "sdph_heat.h"
 
 #include <cmath>
 #include <cstring>
@@ -141,7 +144,9 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     rho_g(1.225), mu_g(1.7895e-5), tolerance(1e-5), max_iterations(200), relax(0.9),
     have_state(false), last_gas_step(-1), mass_in_total(0), mass_out_total(0), last_imbalance(0),
     last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
-    stored(nullptr), last_force_step(-1), natoms_at_force(-1)
+    stored(nullptr), last_force_step(-1), natoms_at_force(-1), energy(false), cp_g(1006.43),
+    k_g(0.0242), temp_g0(293.15), c_s_keyword(-1.0), heat_groupbit(0), heat_to_solids(0.0),
+    heat_boundary(0.0), last_substeps(0)
 {
   const std::string cmd = "fix fvm/gas";
   restart_global = 1;
@@ -324,6 +329,8 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
       p.velocity = parse_velocity(arg[iarg + 2 + 2 * ntan]);
       patches.push_back(p);
       iarg += 3 + 2 * ntan;
+    } else if (const int used = energy_keyword(narg, arg, iarg)) {
+      iarg += used;
     } else {
       error->all(FLERR, cmd + ": unknown keyword {}", kw);
     }
@@ -360,6 +367,7 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
   }
   if (comm->style != 0) error->all(FLERR, cmd + ": needs comm_style brick");
   create_grid();
+  create_energy();
 
   restart_peratom = 1;
   FixFVMGas::grow_arrays(atom->nmax);
@@ -513,6 +521,19 @@ void FixFVMGas::init()
       error->all(FLERR, "fix fvm/gas: the box changed since the grid was made");
   if (mode == Mode::sdph && rho_s_keyword <= 0.0 && !force->pair_match("sdph/ktgf", 1))
     error->all(FLERR, "fix fvm/gas: atom_style sdph needs rho_s (keyword, or pair sdph/ktgf)");
+  if (energy_eq) {
+    pair_c_s();    // energy yes: c_s from the keyword or pair sdph/ktgf
+    auto check = [&](const ThermalSpec &t, const std::string &where) {
+      if (t.variable.empty()) return;
+      const int iv = input->variable->find(t.variable.c_str());
+      if (iv < 0 || !input->variable->equalstyle(iv))
+        error->all(FLERR, "fix fvm/gas: {}: variable {} is not an equal-style variable", where,
+                   t.variable);
+    };
+    for (int f = 0; f < 6; f++) check(temp_bc[f], std::string("temp_bc ") + face_names[f]);
+    for (const auto &[index, spec] : temp_patches)
+      check(spec, "temp_patch " + std::to_string(index + 1));
+  }
   for (int f = 0; f < 6; f++)
     if (!bc_velocity[f].variable.empty()) {
       const int iv = input->variable->find(bc_velocity[f].variable.c_str());
@@ -561,6 +582,7 @@ void FixFVMGas::setup(int)
     double **f = atom->f;
     auto *avec = mode == Mode::sdph ? dynamic_cast<AtomVecSDPH *>(atom->avec) : nullptr;
     double fsum[3] = {0.0, 0.0, 0.0};
+    const double *c_s_type = energy_eq ? pair_c_s() : nullptr;
     for (int i = 0; i < atom->nlocal; i++) {
       if (!(atom->mask[i] & groupbit)) continue;
       for (int d = 0; d < 3; d++) {
@@ -568,6 +590,7 @@ void FixFVMGas::setup(int)
         fsum[d] += stored[i][d];
       }
       if (avec) avec->dtheta[i] += stored[i][3];
+      if (energy_eq) avec->dtemp[i] += stored[i][4] / (atom->rmass[i] * particle_c_s(i, c_s_type));
     }
     MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
     return;
@@ -682,6 +705,7 @@ void FixFVMGas::couple(bool allow_solve)
   if (!have_state) {
     s.alpha_old = s.alpha;
     for (int d = 0; d < dim; d++) s.alpha_face_old[d] = s.alpha_face[d];
+    if (energy_eq) energy_eq->alpha_prev = s.alpha;
   }
   s.update_ghosts();
   nclamped = 0;
@@ -708,6 +732,85 @@ void FixFVMGas::couple(bool allow_solve)
     const double kfull = pc.beta * pc.vs / as;
     pc.k = kfull / (1.0 + kfull * dt / rmass[i]);
     for (int d = 0; d < 3; d++) pc.vstar[d] = v[i][d] + dt * f[i][d] / rmass[i];
+  }
+
+  // 2b. gas-solids heat (energy yes): Q = G (T_g - T_s) [W] into particle i, with
+  // G = h_gs V_s / alpha_s (T1-18/19), T_g taken cell by cell over the particle's stencil.
+  // Over a step fix sdph gives the particle dt/2 (Q_prev + Q) (trapezoidal rule); exactly
+  // that energy is taken from the gas cells (the Q half from each cell by its own share, the
+  // Q_prev half with the particle's weights).  On the gas side G is reduced to
+  // G (1 - exp(-x)) / x, x = dt_gas S_c, S_c = sum G / (alpha_g rho_g c_p V) the exchange
+  // rate of the cell: the exact relaxation of the gas towards solids of fixed temperature
+  // over the gas step, so that fine dense grains (x >> 1) neither destabilise the explicit
+  // gas update nor overshoot; G is unchanged where x << 1 (second order in x).
+  std::vector<double> heat_now;
+  const double *c_s_type = energy_eq ? pair_c_s() : nullptr;
+  if (energy_eq) {
+    const double pr = sdph::prandtl_number(cp_g, mu_g, k_g);
+    heat_now.resize(pcs.size());
+    std::vector<double> conductance(pcs.size());
+    std::fill(work_s.begin(), work_s.end(), 0.0);
+    for (std::size_t n = 0; n < pcs.size(); n++) {
+      const auto &pc = pcs[n];
+      const int i = pc.i;
+      const double ag = std::min(sdph::fvm::interpolate(b, pc.cell, s.alpha), 1.0);
+      double slip2 = 0.0;
+      for (int d = 0; d < dim; d++) {
+        const double dv = sdph::fvm::interpolate(b, pc.face[d], uref[d]) - v[i][d];
+        slip2 += dv * dv;
+      }
+      const double d = avec->dmean[i];
+      const double re = rho_g * d * std::sqrt(slip2) / mu_g;
+      const double nu = sdph::gunn_nusselt(ag, re, pr);
+      // h_gs V_s / alpha_s = 6 k_g alpha_g Nu V_s / d^2 (no 1/alpha_s singularity)
+      conductance[n] = 6.0 * k_g * ag * nu * pc.vs / (d * d);
+      if (heat_groupbit && !(atom->mask[i] & heat_groupbit)) conductance[n] = 0.0;
+      sdph::fvm::deposit(b, pc.cell, conductance[n], work_s);
+    }
+    exchange->add_halo(b, work_s.data());
+    for (int k = 0; k < b.n[2]; k++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t c = b.idx(i, j, k);
+          work_s[c] /= s.alpha[c] * rho_g * cp_g * vcell;    // exchange rate S [1/s]
+        }
+    exchange->fill_halo(b, work_s.data());
+    // Q_i = sum_c w_ic G_i r_c (T_c - T_s,i): each cell c of the particle's stencil gives
+    // heat according to its own temperature (a cell at the solids temperature gives none,
+    // which keeps T_g bounded next to a hot jet); r_c = (1 - exp(-x_c)) / x_c
+    std::vector<double> &pend = energy_eq->pending;
+    for (std::size_t n = 0; n < pcs.size(); n++) {
+      const auto &st = pcs[n].cell;
+      const int i = pcs[n].i;
+      double q = 0.0;
+      for (int k = 0; k < st.ax[2].count; k++)
+        for (int j = 0; j < st.ax[1].count; j++) {
+          const double wjk = st.ax[2].w[k] * st.ax[1].w[j];
+          const std::size_t base = b.idx(st.ax[0].first, st.ax[1].first + j, st.ax[2].first + k);
+          for (int m = 0; m < st.ax[0].count; m++) {
+            const std::size_t c = base + m;
+            const double x = dt * nevery * work_s[c];
+            const double relax = x > 1e-6 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
+            const double qc =
+                wjk * st.ax[0].w[m] * conductance[n] * relax * (energy_eq->T[c] - avec->temp[i]);
+            q += qc;
+            if (allow_solve) pend[c] -= 0.5 * dt * qc;
+          }
+        }
+      heat_now[n] = q;
+      if (!std::isfinite(q))
+        error->one(FLERR, "fix fvm/gas: non-finite gas-solids heat on atom {} at step {}",
+                   atom->tag[i], step);
+    }
+    if (allow_solve) {
+      // the previous step's half, spread with the particle's weights
+      for (std::size_t n = 0; n < pcs.size(); n++) {
+        const double e = 0.5 * dt * (stored[pcs[n].i][4] + heat_now[n]);
+        sdph::fvm::deposit(b, pcs[n].cell, -0.5 * dt * stored[pcs[n].i][4], pend);
+        heat_to_solids += e;
+      }
+      exchange->add_halo(b, pend.data());
+    }
   }
 
   // 3. the gas step
@@ -737,6 +840,23 @@ void FixFVMGas::couple(bool allow_solve)
     last_gas_step = step;
     have_state = true;
     check_finite("after the gas step");
+    if (energy_eq) {
+      update_inlet_temperatures(false);
+      const sdph::fvm::EnergyReport er = energy_eq->step(dt * nevery);
+      heat_boundary += er.boundary_heat;
+      last_substeps = er.substeps;
+      int bad = 0;
+      for (int k = 0; k < b.n[2]; k++)
+        for (int j = 0; j < b.n[1]; j++)
+          for (int i = 0; i < b.n[0]; i++)
+            if (!std::isfinite(energy_eq->T[b.idx(i, j, k)])) bad = 1;
+      int any = 0;
+      MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
+      if (any)
+        error->all(FLERR,
+                   "fix fvm/gas: non-finite gas temperature after the energy step at step {}",
+                   step);
+    }
     if (!r.converged && comm->me == 0)
       error->warning(FLERR,
                      "fix fvm/gas: SIMPLEC stopped at {} iterations at step {} (residuals {:.3e} "
@@ -804,6 +924,11 @@ void FixFVMGas::couple(bool allow_solve)
       // phi_gs = -3 beta Theta (T1-24) enters (3/2) rho dTheta/dt: dtheta += (2/3) phi_gs / rho
       stored[i][3] = -2.0 * pc.beta * avec->theta[i] / atom->rho[i];
       avec->dtheta[i] += stored[i][3];
+    }
+    stored[i][4] = 0.0;
+    if (energy_eq) {
+      stored[i][4] = heat_now[&pc - pcs.data()];
+      avec->dtemp[i] += stored[i][4] / (rmass[i] * particle_c_s(i, c_s_type));
     }
   }
   last_force_step = step;
@@ -960,7 +1085,7 @@ double FixFVMGas::compute_vector(int n)
     case 16:
       return nclamped;
     default:
-      return 0.0;
+      return n >= kVectorSize ? energy_vector(n - kVectorSize) : 0.0;
   }
 }
 
@@ -975,7 +1100,7 @@ struct FieldRef {
   std::vector<double> *f;
   int axis;    // -1: cell field, d: face field of axis d
 };
-std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s)
+std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s, sdph::fvm::GasEnergy *e)
 {
   std::vector<FieldRef> r = {{&s.alpha_old, -1}, {&s.p, -1}};
   for (int d = 0; d < s.block.dim; d++) {
@@ -983,8 +1108,14 @@ std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s)
     r.push_back({&s.u_old[d], d});
     r.push_back({&s.alpha_face_old[d], d});
   }
+  if (e) {
+    r.push_back({&e->T, -1});
+    r.push_back({&e->alpha_prev, -1});
+    r.push_back({&e->pending, -1});
+  }
   return r;
 }
+constexpr int kEnergyScalars = 2;    // after the fields: heat to the solids, boundary heat
 constexpr int kHeader = 14;
 }    // namespace
 
@@ -994,7 +1125,7 @@ void FixFVMGas::write_restart(FILE *fp)
   const Block &b = s.block;
   const int G[3] = {b.nglobal[0] + 1, b.nglobal[1] + 1, b.dim == 3 ? b.nglobal[2] + 1 : 1};
   const std::size_t gsize = static_cast<std::size_t>(G[0]) * G[1] * G[2];
-  const auto fields = restart_fields(s);
+  const auto fields = restart_fields(s, energy_eq.get());
   std::vector<double> mine;
   for (std::size_t q = 0; q < fields.size(); q++) {
     const int ax = fields[q].axis;
@@ -1018,8 +1149,15 @@ void FixFVMGas::write_restart(FILE *fp)
   }
   MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
               0, world);
+  double heat_total = 0.0;
+  MPI_Allreduce(&heat_to_solids, &heat_total, 1, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me == 0) {
-    std::vector<double> list(kHeader + fields.size() * gsize, 0.0);
+    std::vector<double> list(kHeader + fields.size() * gsize + (energy_eq ? kEnergyScalars : 0),
+                             0.0);
+    if (energy_eq) {
+      list[kHeader + fields.size() * gsize] = heat_total;
+      list[kHeader + fields.size() * gsize + 1] = heat_boundary;
+    }
     list[0] = b.nglobal[0];
     list[1] = b.nglobal[1];
     list[2] = b.nglobal[2];
@@ -1047,7 +1185,7 @@ void FixFVMGas::restart(char *buf)
   sdph::fvm::GasSolver &s = *solver;
   const Block &b = s.block;
   const double *list = reinterpret_cast<const double *>(buf);
-  const auto fields = restart_fields(s);
+  const auto fields = restart_fields(s, energy_eq.get());
   if (static_cast<int>(list[0]) != b.nglobal[0] || static_cast<int>(list[1]) != b.nglobal[1] ||
       static_cast<int>(list[2]) != b.nglobal[2] || static_cast<int>(list[3]) != b.dim ||
       static_cast<std::size_t>(list[8]) != fields.size())
@@ -1073,6 +1211,11 @@ void FixFVMGas::restart(char *buf)
           const std::size_t gi = (b.lo[0] + i) + G[0] * ((b.lo[1] + j) + G[1] * (b.lo[2] + k));
           (*fields[q].f)[b.idx(i, j, k)] = list[kHeader + q * gsize + gi];
         }
+  }
+  if (energy_eq) {
+    heat_to_solids = comm->me == 0 ? list[kHeader + fields.size() * gsize] : 0.0;
+    heat_boundary = list[kHeader + fields.size() * gsize + 1];
+    for (auto *f : {&energy_eq->T, &energy_eq->alpha_prev}) exchange->fill_halo(b, f->data());
   }
   s.alpha = s.alpha_old;
   for (int d = 0; d < b.dim; d++) s.alpha_face[d] = s.alpha_face_old[d];
@@ -1118,6 +1261,7 @@ void FixFVMGas::write_vtk()
     };
     scalar("alpha_g", s.alpha);
     scalar("pressure", s.p);
+    if (energy_eq) scalar("temperature", energy_eq->T);
     fmt::print(fp,
                "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" "
                "format=\"ascii\">\n");
@@ -1143,9 +1287,10 @@ void FixFVMGas::write_vtk()
              "byte_order=\"LittleEndian\">\n<PImageData WholeExtent=\"{}\" GhostLevel=\"0\" "
              "Origin=\"{}\" Spacing=\"{}\">\n<PCellData Scalars=\"alpha_g\" "
              "Vectors=\"velocity\">\n<PDataArray type=\"Float64\" Name=\"alpha_g\"/>\n"
-             "<PDataArray type=\"Float64\" Name=\"pressure\"/>\n<PDataArray type=\"Float64\" "
+             "<PDataArray type=\"Float64\" Name=\"pressure\"/>\n{}<PDataArray type=\"Float64\" "
              "Name=\"velocity\" NumberOfComponents=\"3\"/>\n</PCellData>\n",
-             whole, origin, spacing);
+             whole, origin, spacing,
+             energy_eq ? "<PDataArray type=\"Float64\" Name=\"temperature\"/>\n" : "");
   for (int r = 0; r < comm->nprocs; r++) {
     std::string piece = piece_name(r);
     const auto slash = piece.find_last_of('/');
@@ -1175,4 +1320,226 @@ void FixFVMGas::write_vtk()
 double FixFVMGas::memory_usage()
 {
   return static_cast<double>(solver->block.size) * sizeof(double) * 40;
+}
+
+/* ----------------------------------------------------------------------
+   heat transfer (energy yes): keywords, the gas energy equation, thermo output
+------------------------------------------------------------------------- */
+
+// Parse one heat-transfer keyword at arg[iarg]; returns the number of words used (0: not a
+// heat-transfer keyword).
+int FixFVMGas::energy_keyword(int narg, char **arg, int iarg)
+{
+  const std::string cmd = "fix fvm/gas";
+  const std::string kw = arg[iarg];
+  auto need = [&](int count) {
+    if (iarg + count >= narg) error->all(FLERR, cmd + ": keyword {} needs {} value(s)", kw, count);
+  };
+  auto positive = [&](const char *s) {
+    const double v = utils::numeric(FLERR, s, false, lmp);
+    if (!(v > 0.0)) error->all(FLERR, cmd + ": {} must be > 0", kw);
+    return v;
+  };
+  if (kw == "energy") {
+    need(1);
+    const std::string v = arg[iarg + 1];
+    if (v == "yes")
+      energy = true;
+    else if (v == "no")
+      energy = false;
+    else
+      error->all(FLERR, cmd + ": energy must be yes or no, not {}", v);
+    return 2;
+  }
+  if (kw != "cp_g" && kw != "k_g" && kw != "temp_g" && kw != "c_s" && kw != "temp_bc" &&
+      kw != "temp_patch" && kw != "heat_group")
+    return 0;
+  if (first_energy_keyword.empty()) first_energy_keyword = kw;
+  if (kw == "cp_g") {
+    need(1);
+    cp_g = positive(arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "k_g") {
+    need(1);
+    k_g = positive(arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "heat_group") {
+    need(1);
+    const int ig = group->find(arg[iarg + 1]);
+    if (ig < 0) error->all(FLERR, cmd + ": heat_group {} does not exist", arg[iarg + 1]);
+    heat_groupbit = group->bitmask[ig];
+    return 2;
+  }
+  if (kw == "temp_g") {
+    need(1);
+    temp_g0 = positive(arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "c_s") {
+    need(1);
+    c_s_keyword = positive(arg[iarg + 1]);
+    return 2;
+  }
+  if (kw == "temp_bc") {
+    need(2);
+    int f = -1;
+    for (int q = 0; q < 6; q++)
+      if (strcmp(arg[iarg + 1], face_names[q]) == 0) f = q;
+    if (f < 0 || f / 2 >= domain->dimension)
+      error->all(FLERR, cmd + ": temp_bc: unknown face {}", arg[iarg + 1]);
+    if (strcmp(arg[iarg + 2], "adiabatic") == 0) {
+      temp_bc[f].kind = 1;
+    } else if (utils::strmatch(arg[iarg + 2], "^v_")) {
+      temp_bc[f].kind = 2;
+      temp_bc[f].variable = arg[iarg + 2] + 2;
+    } else {
+      temp_bc[f].kind = 2;
+      temp_bc[f].temp = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(temp_bc[f].temp > 0.0)) error->all(FLERR, cmd + ": temp_bc temperature must be > 0");
+    }
+    return 3;
+  }
+  // temp_patch
+  need(2);
+  const int index = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
+  if (index < 1) error->all(FLERR, cmd + ": temp_patch index must be >= 1");
+  ThermalSpec spec;
+  spec.kind = 2;
+  if (utils::strmatch(arg[iarg + 2], "^v_")) {
+    spec.variable = arg[iarg + 2] + 2;
+  } else {
+    spec.temp = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+    if (!(spec.temp > 0.0)) error->all(FLERR, cmd + ": temp_patch temperature must be > 0");
+  }
+  temp_patches.emplace_back(index - 1, spec);
+  return 3;
+}
+
+void FixFVMGas::create_energy()
+{
+  const std::string cmd = "fix fvm/gas";
+  if (!energy) {
+    if (!first_energy_keyword.empty())
+      error->all(FLERR, cmd + ": keyword {} needs energy yes", first_energy_keyword);
+    return;
+  }
+  if (mode != Mode::sdph)
+    error->all(FLERR, cmd + ": energy yes needs atom_style sdph (the particle temperature)");
+  std::array<sdph::fvm::ThermalBc, 6> tbc;
+  for (int f = 0; f < 6; f++) {
+    const Bc type = static_cast<Bc>(bc_type[f]);
+    tbc[f].temp = temp_g0;
+    if (temp_bc[f].kind == 0) continue;
+    if (type == Bc::outlet || type == Bc::periodic)
+      error->all(FLERR, cmd + ": temp_bc on {}: only wall and inlet faces take a temperature",
+                 face_names[f]);
+    if (temp_bc[f].kind == 1 && type != Bc::wall)
+      error->all(FLERR, cmd + ": temp_bc {} adiabatic: the face is not a wall", face_names[f]);
+    if (!temp_bc[f].variable.empty() && type != Bc::inlet)
+      error->all(FLERR, cmd + ": temp_bc {}: a variable temperature needs an inlet face",
+                 face_names[f]);
+    tbc[f].fixed = temp_bc[f].kind == 2 && type == Bc::wall;
+    if (temp_bc[f].kind == 2) tbc[f].temp = temp_bc[f].temp;
+  }
+  std::vector<int> count(6, 0);
+  patch_where.clear();
+  for (const auto &p : patches) patch_where.emplace_back(p.face, count[p.face]++);
+  for (int f = 0; f < 6; f++) tbc[f].patch_temp.assign(count[f], tbc[f].temp);
+  for (const auto &tp : temp_patches)
+    if (tp.first >= static_cast<int>(patches.size()))
+      error->all(FLERR, cmd + ": temp_patch {}: there are only {} patches", tp.first + 1,
+                 patches.size());
+  energy_eq = std::make_unique<sdph::fvm::GasEnergy>(*solver, cp_g, k_g, temp_g0, tbc);
+  update_inlet_temperatures(true);
+  size_vector = kVectorSize + 6;
+}
+
+// Inlet and patch temperatures from their constants, or (on gas steps) their equal-style
+// variables.
+void FixFVMGas::update_inlet_temperatures(bool constants_only)
+{
+  auto value = [&](const ThermalSpec &t, const std::string &where) {
+    if (t.variable.empty()) return t.temp;
+    if (constants_only) return temp_g0;
+    const int iv = input->variable->find(t.variable.c_str());
+    if (iv < 0 || !input->variable->equalstyle(iv))
+      error->all(FLERR, "fix fvm/gas: {}: variable {} is not an equal-style variable", where,
+                 t.variable);
+    const double v = input->variable->compute_equal(iv);
+    if (!(v > 0.0) || !std::isfinite(v))
+      error->all(FLERR, "fix fvm/gas: {}: temperature v_{} = {} is not > 0", where, t.variable, v);
+    return v;
+  };
+  for (int f = 0; f < 6; f++)
+    if (temp_bc[f].kind == 2)
+      energy_eq->bc[f].temp = value(temp_bc[f], std::string("temp_bc ") + face_names[f]);
+  for (int f = 0; f < 6; f++)    // patches without their own temperature follow the face
+    std::fill(energy_eq->bc[f].patch_temp.begin(), energy_eq->bc[f].patch_temp.end(),
+              energy_eq->bc[f].temp);
+  for (const auto &[index, spec] : temp_patches)
+    energy_eq->bc[patch_where[index].first].patch_temp[patch_where[index].second] =
+        value(spec, "temp_patch " + std::to_string(index + 1));
+}
+
+const double *FixFVMGas::pair_c_s() const
+{
+  if (c_s_keyword > 0.0) return nullptr;
+  Pair *pair = force->pair_match("sdph/ktgf", 1);
+  int dm = 0;
+  const double *c = pair ? static_cast<double *>(pair->extract("c_s", dm)) : nullptr;
+  if (!c) error->all(FLERR, "fix fvm/gas: energy yes needs c_s (keyword, or pair sdph/ktgf)");
+  return c;
+}
+
+double FixFVMGas::particle_c_s(int i, const double *c_s_type) const
+{
+  return c_s_type ? c_s_type[atom->type[i]] : c_s_keyword;
+}
+
+// Thermo outputs of energy yes (vector elements 18-23, doc/fix_fvm_gas.rst).
+double FixFVMGas::energy_vector(int n)
+{
+  if (!energy_eq) return 0.0;
+  switch (n) {
+    case 0: {    // mean gas temperature, weighted by gas volume
+      double m[2];
+      energy_eq->local_means(m[0], m[1]);
+      double t[2];
+      MPI_Allreduce(m, t, 2, MPI_DOUBLE, MPI_SUM, world);
+      return t[1] > 0 ? t[0] / t[1] : 0.0;
+    }
+    case 1:      // mean solids temperature, weighted by mass
+    case 4: {    // solids enthalpy sum m c_s T
+      auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+      const double *c_s_type = pair_c_s();
+      double m[3] = {0, 0, 0};
+      for (int i = 0; i < atom->nlocal; i++)
+        if (atom->mask[i] & groupbit) {
+          m[0] += atom->rmass[i] * avec->temp[i];
+          m[1] += atom->rmass[i];
+          m[2] += atom->rmass[i] * particle_c_s(i, c_s_type) * avec->temp[i];
+        }
+      double t[3];
+      MPI_Allreduce(m, t, 3, MPI_DOUBLE, MPI_SUM, world);
+      if (n == 4) return t[2];
+      return t[1] > 0 ? t[0] / t[1] : 0.0;
+    }
+    case 2: {    // heat given to the solids so far
+      double t = 0.0;
+      MPI_Allreduce(&heat_to_solids, &t, 1, MPI_DOUBLE, MPI_SUM, world);
+      return t;
+    }
+    case 3: {    // gas enthalpy (plus the heat deposited for the next gas step)
+      const double e = energy_eq->local_enthalpy();
+      double t = 0.0;
+      MPI_Allreduce(&e, &t, 1, MPI_DOUBLE, MPI_SUM, world);
+      return t;
+    }
+    case 5:
+      return heat_boundary;
+    default:
+      return 0.0;
+  }
 }
