@@ -29,6 +29,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -1355,31 +1356,19 @@ int FixFVMGas::energy_keyword(int narg, char **arg, int iarg)
       kw != "temp_patch" && kw != "heat_group")
     return 0;
   if (first_energy_keyword.empty()) first_energy_keyword = kw;
-  if (kw == "cp_g") {
-    need(1);
-    cp_g = positive(arg[iarg + 1]);
-    return 2;
-  }
-  if (kw == "k_g") {
-    need(1);
-    k_g = positive(arg[iarg + 1]);
-    return 2;
-  }
+  const std::pair<const char *, double *> positive_values[] = {
+      {"cp_g", &cp_g}, {"k_g", &k_g}, {"temp_g", &temp_g0}, {"c_s", &c_s_keyword}};
+  for (const auto &[name, target] : positive_values)
+    if (kw == name) {
+      need(1);
+      *target = positive(arg[iarg + 1]);
+      return 2;
+    }
   if (kw == "heat_group") {
     need(1);
     const int ig = group->find(arg[iarg + 1]);
     if (ig < 0) error->all(FLERR, cmd + ": heat_group {} does not exist", arg[iarg + 1]);
     heat_groupbit = group->bitmask[ig];
-    return 2;
-  }
-  if (kw == "temp_g") {
-    need(1);
-    temp_g0 = positive(arg[iarg + 1]);
-    return 2;
-  }
-  if (kw == "c_s") {
-    need(1);
-    c_s_keyword = positive(arg[iarg + 1]);
     return 2;
   }
   if (kw == "temp_bc") {
