@@ -10,6 +10,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>
 
 namespace sdph_test {
 
@@ -94,7 +97,12 @@ std::string source_path(const std::string &relative)
 std::string scratch_dir(const std::string &test_name)
 {
   namespace fs = std::filesystem;
-  fs::path dir = fs::temp_directory_path() / ("sdph_test_" + test_name);
+  // Rank 0's process ID makes the folder private to this test program, so that two test
+  // runs on one machine (two build trees, or ctest -j) never share or delete each other's.
+  long owner = static_cast<long>(getpid());
+  MPI_Bcast(&owner, 1, MPI_LONG, 0, MPI_COMM_WORLD);
+  fs::path dir =
+      fs::temp_directory_path() / ("sdph_test_" + test_name + "_" + std::to_string(owner));
   if (world_rank() == 0) {
     fs::remove_all(dir);
     fs::create_directories(dir);
