@@ -203,10 +203,22 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     if (iarg + count >= narg) error->all(FLERR, cmd + ": keyword {} needs {} value(s)", kw, count);
   };
 
+  // keywords that take one value > 0
+  const std::pair<const char *, double *> positive_values[] = {
+      {"rho_g", &rho_g}, {"mu_g", &mu_g}, {"rho_s", &rho_s_keyword}, {"tol", &tolerance}};
+
   int iarg = 3;
   while (iarg < narg) {
     const std::string kw = arg[iarg];
-    if (kw == "cells") {
+    double *positive_target = nullptr;
+    for (const auto &[name, target] : positive_values)
+      if (kw == name) positive_target = target;
+    if (positive_target) {
+      need(iarg, 1, kw.c_str());
+      *positive_target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (*positive_target <= 0.0) error->all(FLERR, cmd + ": {} must be > 0", kw);
+      iarg += 2;
+    } else if (kw == "cells") {
       need(iarg, dim, "cells");
       for (int d = 0; d < dim; d++)
         ncells[d] = utils::inumeric(FLERR, arg[iarg + 1 + d], false, lmp);
@@ -227,30 +239,10 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
       nevery = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
       if (nevery < 1) error->all(FLERR, cmd + ": every must be >= 1");
       iarg += 2;
-    } else if (kw == "rho_g") {
-      need(iarg, 1, "rho_g");
-      rho_g = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (rho_g <= 0.0) error->all(FLERR, cmd + ": rho_g must be > 0");
-      iarg += 2;
-    } else if (kw == "mu_g") {
-      need(iarg, 1, "mu_g");
-      mu_g = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (mu_g <= 0.0) error->all(FLERR, cmd + ": mu_g must be > 0");
-      iarg += 2;
-    } else if (kw == "rho_s") {
-      need(iarg, 1, "rho_s");
-      rho_s_keyword = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (rho_s_keyword <= 0.0) error->all(FLERR, cmd + ": rho_s must be > 0");
-      iarg += 2;
     } else if (kw == "gravity") {
       need(iarg, 3, "gravity");
       for (int d = 0; d < 3; d++) gravity[d] = utils::numeric(FLERR, arg[iarg + 1 + d], false, lmp);
       iarg += 4;
-    } else if (kw == "tol") {
-      need(iarg, 1, "tol");
-      tolerance = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (tolerance <= 0.0) error->all(FLERR, cmd + ": tol must be > 0");
-      iarg += 2;
     } else if (kw == "iterations") {
       need(iarg, 1, "iterations");
       max_iterations = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
