@@ -644,10 +644,7 @@ void FixFVMGas::couple(bool allow_solve)
     if (!(mask[i] & groupbit)) continue;
     ParticleCoupling pc;
     pc.i = i;
-    bool ok = sdph::fvm::make_stencil(s, -1, x[i], kernel, pc.cell);
-    for (int d = 0; d < dim && ok; d++)
-      ok = sdph::fvm::make_stencil(s, d, x[i], kernel, pc.face[d]);
-    if (!ok)
+    if (!sdph::fvm::make_stencils(s, x[i], kernel, pc.cell, pc.face))
       error->one(FLERR,
                  "fix fvm/gas: atom {} at ({} {} {}) lies outside the grid cells its rank "
                  "stores",

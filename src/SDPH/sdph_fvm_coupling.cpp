@@ -27,26 +27,26 @@ namespace fvm {
       return true;
     }
     const bool faces = face_axis == a;
-    const double h = b.h[a], hk = kernel * h;
+    const double h = b.h[a], inv_kernel = 1.0 / kernel;
     const double shift = faces ? 0.0 : 0.5;
     // global node index range within 2 hk of x
     const double xi = (x - b.origin[a]) / h - shift;
     const int g0 = static_cast<int>(std::ceil(xi - 2.0 * kernel - 1e-12));
     const int g1 = static_cast<int>(std::floor(xi + 2.0 * kernel + 1e-12));
+    if (g1 - g0 + 1 > 6) return false;
     const int N = b.nglobal[a];
+    auto exists = [&](int gi) {
+      return faces ? s.face_active(a, gi) : (b.periodic[a] || (gi >= 0 && gi < N));
+    };
+    // away from the global edges every node exists (the common case: no per-node tests)
+    const bool interior = b.periodic[a] || (faces ? (g0 > 0 && g1 < N) : (g0 >= 0 && g1 < N));
     double sum = 0.0;
     out.first = g0 - b.lo[a];
     for (int gi = g0; gi <= g1; gi++) {
-      double w = bspline(std::fabs(xi - gi) * h / hk);
-      bool exists;
-      if (faces)
-        exists = s.face_active(a, gi);
-      else
-        exists = b.periodic[a] || (gi >= 0 && gi < N);
-      if (!exists) w = 0.0;
+      double w = bspline(std::fabs(xi - gi) * inv_kernel);
+      if (!interior && !exists(gi)) w = 0.0;
       const int local = gi - b.lo[a];
       if (w > 0.0 && (local < -b.g[a] || local >= b.n[a] + b.g[a])) return false;
-      if (out.count >= 6) return false;
       out.w[out.count++] = w;
       sum += w;
     }
@@ -55,9 +55,8 @@ namespace fvm {
       // the nearest one that does
       for (int k = 0; k < out.count; k++) {
         const int gi = g0 + k;
-        const bool exists = faces ? s.face_active(a, gi) : (b.periodic[a] || (gi >= 0 && gi < N));
         const int local = gi - b.lo[a];
-        if (exists && std::fabs(xi - gi) <= 1.0 + 1e-12 && local >= -b.g[a] &&
+        if (exists(gi) && std::fabs(xi - gi) <= 1.0 + 1e-12 && local >= -b.g[a] &&
             local < b.n[a] + b.g[a]) {
           out.w[k] = 1.0;
           sum = 1.0;
@@ -66,7 +65,8 @@ namespace fvm {
       }
       if (sum <= 0.0) return false;
     }
-    for (int k = 0; k < out.count; k++) out.w[k] /= sum;
+    const double inv_sum = 1.0 / sum;
+    for (int k = 0; k < out.count; k++) out.w[k] *= inv_sum;
     // drop zero-weight nodes at the ends (they may lie outside the stored block)
     while (out.count > 0 && out.w[0] == 0.0) {
       for (int k = 1; k < out.count; k++) out.w[k - 1] = out.w[k];
@@ -81,6 +81,20 @@ namespace fvm {
   {
     for (int a = 0; a < 3; a++)
       if (!axis_weights(s, a, grid, x[a], kernel, st.ax[a])) return false;
+    return true;
+  }
+
+  bool make_stencils(const GasSolver &s, const double x[3], double kernel, Stencil3 &cell,
+                     Stencil3 face[3])
+  {
+    const int dim = s.block.dim;
+    for (int a = 0; a < 3; a++)
+      if (!axis_weights(s, a, -1, x[a], kernel, cell.ax[a])) return false;
+    // along the other axes a face grid has the nodes and weights of the cell centres
+    for (int d = 0; d < dim; d++) {
+      face[d] = cell;
+      if (!axis_weights(s, d, d, x[d], kernel, face[d].ax[d])) return false;
+    }
     return true;
   }
 

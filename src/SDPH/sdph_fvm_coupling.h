@@ -31,6 +31,10 @@ namespace fvm {
                     AxisWeights &out);
   // All axes; grid = -1 for cells, d for the faces of axis d.
   bool make_stencil(const GasSolver &s, int grid, const double x[3], double kernel, Stencil3 &st);
+  // The cell stencil and the face stencils of the first dim axes at once (the same as
+  // make_stencil for each grid; the axes shared by the grids are computed once).
+  bool make_stencils(const GasSolver &s, const double x[3], double kernel, Stencil3 &cell,
+                     Stencil3 face[3]);
   double interpolate(const Block &b, const Stencil3 &st, const std::vector<double> &field);
   void deposit(const Block &b, const Stencil3 &st, double value, std::vector<double> &field);
 

@@ -33,7 +33,8 @@ namespace fvm {
     double tolerance = 1e-5;         // SIMPLEC residuals (momentum and continuity)
     int max_iterations = 200;        // SIMPLEC outer iterations per gas step
     double relax_u = 0.9;            // momentum under-relaxation (SIMPLEC needs none on pressure)
-    double pressure_rtol = 1e-10;    // pressure-correction solve, relative residual
+    double pressure_rtol = 1e-10;    // pressure-correction solve of the last outer iteration
+    double pressure_rtol_inner = 1e-2;    // ... of the outer iterations before it
     int max_pressure_iterations = 5000;
     double momentum_rtol = 1e-4;    // momentum solves per outer iteration, relative residual
     int max_momentum_iterations = 200;
@@ -112,11 +113,12 @@ namespace fvm {
             double atol, int maxit, bool singular);
     double dot(const std::vector<double> &a, const std::vector<double> &b,
                const std::vector<char> &mask);
-    double pressure_correction(double dt, int &iterations);
+    double pressure_correction(double dt, int &iterations, bool final_iteration_u);
 
     // Pressure-correction preconditioner: unsmoothed-aggregation multigrid on the block
-    // structure (2 cells per aggregate along each axis that every rank can halve, Galerkin
-    // coarse operators, weighted-Jacobi smoothing), one symmetric V-cycle per CG iteration.
+    // structure (2 cells per aggregate along each axis that every rank can halve, halved
+    // Galerkin coarse operators, red-black Gauss-Seidel smoothing), one symmetric V-cycle per
+    // CG iteration.
     struct Level {
       Block b;
       std::vector<char> mask;
@@ -128,7 +130,7 @@ namespace fvm {
     std::vector<Level> mg;    // mg[0]: the pressure grid itself (coefficients copied from pc)
     void build_hierarchy();
     void coarse_operators();
-    void smooth(Level &L, int sweeps, bool zero_start);
+    void smooth(Level &L, int sweeps, bool zero_start, bool backward);
     void vcycle(std::size_t l);
     void apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
                   std::vector<double> &x, std::vector<double> &y);

@@ -50,6 +50,32 @@ TEST(FvmCoupling, WeightsSumToOneEverywhere)
         }
 }
 
+// make_stencils (all grids at once, shared axes computed once) gives the stencils of
+// make_stencil grid by grid, node for node.
+TEST(FvmCoupling, AllGridStencilsMatchSingleGridStencils)
+{
+  Column c;
+  GasSolver s(c.b, c.bc, c.gas, c.set, c.ex);
+  for (double kernel : {0.5, 1.0})
+    for (double x : {0.0, 0.0031, 0.04, 0.0799})
+      for (double y : {0.0, 0.001, 0.021, 0.119, 0.2}) {
+        const double p[3] = {x, y, 0.0};
+        Stencil3 cell, face[3];
+        ASSERT_TRUE(make_stencils(s, p, kernel, cell, face));
+        for (int grid = -1; grid < 2; grid++) {
+          Stencil3 one;
+          ASSERT_TRUE(make_stencil(s, grid, p, kernel, one));
+          const Stencil3 &all = grid < 0 ? cell : face[grid];
+          for (int a = 0; a < 3; a++) {
+            ASSERT_EQ(all.ax[a].first, one.ax[a].first) << grid << " " << a;
+            ASSERT_EQ(all.ax[a].count, one.ax[a].count) << grid << " " << a;
+            for (int k = 0; k < one.ax[a].count; k++)
+              EXPECT_EQ(all.ax[a].w[k], one.ax[a].w[k]) << grid << " " << a << " " << k;
+          }
+        }
+      }
+}
+
 // The normalised kernel interpolates a linear field exactly in the interior (B-spline
 // symmetry) and reproduces constants next to walls, where the kernel is truncated.
 TEST(FvmCoupling, InterpolationIsConsistent)
