@@ -642,7 +642,7 @@ void FixFVMGas::couple(bool allow_solve)
   pcs.reserve(nlocal);
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    ParticleCoupling pc;
+    ParticleCoupling &pc = pcs.emplace_back();    // filled in place: it is large
     pc.i = i;
     if (!sdph::fvm::make_stencils(s, x[i], kernel, pc.cell, pc.face))
       error->one(FLERR,
@@ -650,7 +650,6 @@ void FixFVMGas::couple(bool allow_solve)
                  "stores",
                  atom->tag[i], x[i][0], x[i][1], x[i][2]);
     pc.vs = rmass[i] / particle_rho_s(i, rho_s_type);
-    pcs.push_back(pc);
   }
 
   // 1. solids volume fraction at the cells
@@ -885,21 +884,22 @@ void FixFVMGas::couple(bool allow_solve)
   // pressure-force weights: the mean of the two cells' weights at each face (consistent
   // with the face fractions above, so that the pressure forces on gas and solids sum to
   // -grad P over the box)
-  auto pressure_stencil = [&](const sdph::fvm::Stencil3 &cell, int d) {
-    sdph::fvm::Stencil3 st = cell;
-    const sdph::fvm::AxisWeights &a = cell.ax[d];
-    sdph::fvm::AxisWeights &w = st.ax[d];
+  auto pressure_weights = [&](const sdph::fvm::AxisWeights &a) {
+    sdph::fvm::AxisWeights w;
     w.first = a.first;
     w.count = a.count + 1;
     for (int k = 0; k < w.count; k++)
       w.w[k] = 0.5 * ((k > 0 ? a.w[k - 1] : 0.0) + (k < a.count ? a.w[k] : 0.0));
-    return st;
+    return w;
   };
   for (const auto &pc : pcs) {
     const int i = pc.i;
     for (int d = 0; d < dim; d++) {
       const double ug = sdph::fvm::interpolate(b, pc.face[d], s.u[d]);
-      const double gradp = sdph::fvm::interpolate(b, pressure_stencil(pc.cell, d), gp[d]);
+      const sdph::fvm::AxisWeights wd = pressure_weights(pc.cell.ax[d]);
+      const sdph::fvm::AxisWeights *axes[3] = {&pc.cell.ax[0], &pc.cell.ax[1], &pc.cell.ax[2]};
+      axes[d] = &wd;
+      const double gradp = sdph::fvm::interpolate(b, *axes[0], *axes[1], *axes[2], gp[d]);
       const double fd = pc.k * (ug - pc.vstar[d]) - pc.vs * gradp;
       if (!std::isfinite(fd))
         error->one(FLERR, "fix fvm/gas: non-finite coupling force on atom {} at step {}",

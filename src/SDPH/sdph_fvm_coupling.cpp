@@ -98,16 +98,22 @@ namespace fvm {
     return true;
   }
 
-  double interpolate(const Block &b, const Stencil3 &st, const std::vector<double> &f)
+  double interpolate(const Block &b, const AxisWeights &ax, const AxisWeights &ay,
+                     const AxisWeights &az, const std::vector<double> &f)
   {
     double v = 0.0;
-    for (int k = 0; k < st.ax[2].count; k++)
-      for (int j = 0; j < st.ax[1].count; j++) {
-        const double wjk = st.ax[2].w[k] * st.ax[1].w[j];
-        const std::size_t base = b.idx(st.ax[0].first, st.ax[1].first + j, st.ax[2].first + k);
-        for (int i = 0; i < st.ax[0].count; i++) v += wjk * st.ax[0].w[i] * f[base + i];
+    for (int k = 0; k < az.count; k++)
+      for (int j = 0; j < ay.count; j++) {
+        const double wjk = az.w[k] * ay.w[j];
+        const std::size_t base = b.idx(ax.first, ay.first + j, az.first + k);
+        for (int i = 0; i < ax.count; i++) v += wjk * ax.w[i] * f[base + i];
       }
     return v;
+  }
+
+  double interpolate(const Block &b, const Stencil3 &st, const std::vector<double> &f)
+  {
+    return interpolate(b, st.ax[0], st.ax[1], st.ax[2], f);
   }
 
   void deposit(const Block &b, const Stencil3 &st, double value, std::vector<double> &f)

@@ -36,6 +36,9 @@ namespace fvm {
   bool make_stencils(const GasSolver &s, const double x[3], double kernel, Stencil3 &cell,
                      Stencil3 face[3]);
   double interpolate(const Block &b, const Stencil3 &st, const std::vector<double> &field);
+  // The same with the three axes given one by one (one of them may be a modified copy).
+  double interpolate(const Block &b, const AxisWeights &ax, const AxisWeights &ay,
+                     const AxisWeights &az, const std::vector<double> &field);
   void deposit(const Block &b, const Stencil3 &st, double value, std::vector<double> &field);
 
 }    // namespace fvm
