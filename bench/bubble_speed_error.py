@@ -1,11 +1,11 @@
-"""Summary of bench/bubble_speed_error.sh: bubble_speed_error.py OUT FINEST RES..."""
+"""Summary of bench/bubble_speed_error.sh: bubble_speed_error.py OUT FINEST REF RES..."""
 import os
 import re
 import sys
 
 import numpy as np
 
-out, finest, resolutions = sys.argv[1], sys.argv[2], sys.argv[3:]
+out, finest, ref, resolutions = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 
 
 def last_run(log):
@@ -43,14 +43,14 @@ for r in resolutions:
           "%.3g particle-steps/s, max |D_e - D_e(res %s)| over t <= 0.25 s = %.4f m"
           % (r, atoms, steps, procs, wall, sec["CPU use"][0], atoms * steps / wall, finest, err))
 for np_ in (1, 2):
-    log = os.path.join(out, "log.res%s.np%d" % (finest, np_))
+    log = os.path.join(out, "log.res%s.np%d" % (ref, np_))
     wall, procs, steps, atoms, sec = last_run(log)
     parts = ", ".join("%s %.1f s (%.1f%%)" % (k, v[0], v[1]) for k, v in sec.items() if k != "CPU use")
     parts += ", %.1f%% CPU use" % sec["CPU use"][0]
     print("reference run res %s on %d rank(s): %d steps (%.2f s simulated), wall %.1f s: %s" %
-          (finest, procs, steps, steps * 5e-5, wall, parts))
-w1 = last_run(os.path.join(out, "log.res%s.np1" % finest))[0]
-w2 = last_run(os.path.join(out, "log.res%s.np2" % finest))[0]
+          (ref, procs, steps, steps * 5e-5, wall, parts))
+w1 = last_run(os.path.join(out, "log.res%s.np1" % ref))[0]
+w2 = last_run(os.path.join(out, "log.res%s.np2" % ref))[0]
 print("1 -> 2 ranks speed-up of the reference run: %.2f" % (w1 / w2))
 
 try:
@@ -58,7 +58,9 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(5, 4))
-    for r, atoms, wall, rate, err in rows[:-1]:
+    for r, atoms, wall, rate, err in rows:
+        if r == finest:
+            continue
         ax.loglog(wall, err, "o")
         ax.annotate("res %s" % r, (wall, err))
     ax.set_xlabel("wall time of 0.30 s simulated, 1 rank (s)")

@@ -12,6 +12,8 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_fvm_gas.h"
+#include "fix_store.h"
+#include "group.h"
 #include "modify.h"
 #include "sdph_fvm_solver.h"
 #include "update.h"
@@ -22,8 +24,8 @@
 using namespace LAMMPS_NS;
 
 ComputeFVMBubble::ComputeFVMBubble(LAMMPS *lmp, int narg, char **arg) :
-    Compute(lmp, narg, arg), gas(nullptr), start(0.0), bottom(0.0), bottom_set(false),
-    detached(false), detach_time(-1.0), detach_diameter(0.0), largest_seen(0.0)
+    Compute(lmp, narg, arg), gas(nullptr), store(nullptr), start(0.0), bottom(0.0),
+    bottom_set(false), detached(false), detach_time(-1.0), detach_diameter(0.0), largest_seen(0.0)
 {
   const std::string cmd = "compute fvm/bubble";
   if (narg < 4) error->all(FLERR, cmd + ": expected a fix fvm/gas ID");
@@ -87,6 +89,28 @@ ComputeFVMBubble::ComputeFVMBubble(LAMMPS *lmp, int narg, char **arg) :
   extvector = 0;
   vector = new double[kSize];
   for (int k = 0; k < kSize; k++) vector[k] = 0.0;
+
+  // The detachment latch lives in a fix STORE, which LAMMPS writes to restart files and
+  // hands back to a fix of the same ID created after read_restart: a run continued from a
+  // restart keeps its detachment time (as compute msd keeps its reference positions).
+  store_id = id + std::string("_LATCH");
+  const int istore = modify->find_fix(store_id);
+  if (istore >= 0)
+    store = dynamic_cast<FixStore *>(modify->fix[istore]);
+  else
+    store = dynamic_cast<FixStore *>(modify->add_fix(
+        fmt::format("{} {} STORE global {} 1", store_id, group->names[igroup], kLatchSize)));
+  if (!store) error->all(FLERR, "{}: fix {} is not a fix STORE", cmd, store_id);
+  const double *latch = store->vstore;
+  detached = latch[0] > 0.5;
+  detach_time = detached ? latch[1] : -1.0;
+  detach_diameter = latch[2];
+  largest_seen = latch[3];
+}
+
+ComputeFVMBubble::~ComputeFVMBubble()
+{
+  if (modify->nfix && modify->find_fix(store_id) >= 0) modify->delete_fix(store_id);
 }
 
 void ComputeFVMBubble::init()
@@ -175,6 +199,11 @@ void ComputeFVMBubble::compute_vector()
     detach_time = time - start;
     detach_diameter = bubble.equivalent_diameter;
   }
+  double *latch = store->vstore;
+  latch[0] = detached ? 1.0 : 0.0;
+  latch[1] = detach_time;
+  latch[2] = detach_diameter;
+  latch[3] = largest_seen;
   vector[0] = bubble.found ? bubble.equivalent_diameter : 0.0;
   vector[1] = bubble.found ? bubble.size : 0.0;
   for (int d = 0; d < 3; d++) vector[2 + d] = bubble.found ? bubble.centroid[d] : 0.0;

@@ -27,6 +27,7 @@ namespace LAMMPS_NS {
 class ComputeFVMBubble : public Compute {
  public:
   ComputeFVMBubble(class LAMMPS *, int, char **);
+  ~ComputeFVMBubble() override;
   void init() override;
   void compute_vector() override;
 
@@ -35,6 +36,9 @@ class ComputeFVMBubble : public Compute {
  private:
   std::string fix_id;
   class FixFVMGas *gas;
+  static constexpr int kLatchSize = 4;    // detached, time, diameter, largest seen
+  std::string store_id;
+  class FixStore *store;
   sdph::BubbleSettings settings;
   double orifice[4];    // lo hi (lo2 hi2) of the orifice on the bottom face
   double start;         // time at which the injection starts (detachment time origin)

@@ -145,7 +145,8 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     rho_g(1.225), mu_g(1.7895e-5), tolerance(1e-5), max_iterations(200), relax(0.9),
     have_state(false), last_gas_step(-1), mass_in_total(0), mass_out_total(0), last_imbalance(0),
     last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
-    stored(nullptr), last_force_step(-1), natoms_at_force(-1), energy(false), cp_g(1006.43),
+    stored(nullptr), last_force_step(-1),
+    natoms_at_force(-1), signature_at_force{std::nan(""), 0.0}, energy(false), cp_g(1006.43),
     k_g(0.0242), temp_g0(293.15), c_s_keyword(-1.0), heat_groupbit(0), heat_to_solids(0.0),
     heat_boundary(0.0), last_substeps(0)
 {
@@ -571,7 +572,14 @@ void FixFVMGas::update_inlets(bool constants_only)
 void FixFVMGas::setup(int)
 {
   // atoms added or deleted since (create_atoms, delete_atoms) have no stored force: recompute
-  if (last_force_step == update->ntimestep && natoms_at_force == atom->natoms) {
+  // ... and so have atoms moved (displace_atoms, set) or replaced one for one: compare a
+  // signature of the group's positions with the one taken with the stored forces (not in
+  // restart files: after read_restart the positions are those of the stored forces)
+  double signature[2];
+  position_signature(signature);
+  const bool moved = std::isfinite(signature_at_force[0]) &&
+      std::fabs(signature[0] - signature_at_force[0]) > 1e-12 * signature[1];
+  if (last_force_step == update->ntimestep && natoms_at_force == atom->natoms && !moved) {
     double **f = atom->f;
     auto *avec = mode == Mode::sdph ? dynamic_cast<AtomVecSDPH *>(atom->avec) : nullptr;
     double fsum[3] = {0.0, 0.0, 0.0};
@@ -589,6 +597,21 @@ void FixFVMGas::setup(int)
     return;
   }
   couple(false);
+}
+
+// sum over the group of a fixed linear form of the unwrapped positions (a periodic wrap at
+// setup does not count as a move), and its scale
+void FixFVMGas::position_signature(double *signature) const
+{
+  double local[2] = {0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    double x[3];
+    domain->unmap(atom->x[i], atom->image[i], x);
+    local[0] += x[0] + 1.618 * x[1] + 2.718 * x[2];
+    local[1] += std::fabs(x[0]) + 1.618 * std::fabs(x[1]) + 2.718 * std::fabs(x[2]);
+  }
+  MPI_Allreduce(local, signature, 2, MPI_DOUBLE, MPI_SUM, world);
 }
 
 void FixFVMGas::post_force(int)
@@ -923,6 +946,7 @@ void FixFVMGas::couple(bool allow_solve)
   }
   last_force_step = step;
   natoms_at_force = atom->natoms;
+  position_signature(signature_at_force);
   MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
 
   if (allow_solve && vtk_every > 0 && step % vtk_every == 0) write_vtk();

@@ -108,7 +108,9 @@ class FixFVMGas : public Fix {
   // exactly like unbroken ones.
   double **stored;
   bigint last_force_step;
-  bigint natoms_at_force;              // atom count when the forces were stored
+  bigint natoms_at_force;          // atom count when the forces were stored
+  double signature_at_force[2];    // position_signature then (NaN: unknown)
+  void position_signature(double *signature) const;
   static constexpr int kStored = 5;    // force (3), dtheta source, heat into the particle [W]
 
   // heat transfer (energy yes; doc/fix_fvm_gas.rst "Heat transfer", PHYSICS.md section 6)

@@ -322,3 +322,66 @@ run 0
   EXPECT_DOUBLE_EQ(De, report.at_orifice.equivalent_diameter);
   EXPECT_DOUBLE_EQ(bub->vector[4], report.at_orifice.centroid[2]);
 }
+
+// The detachment latch survives a restart: a cavity at the orifice is seen, then replaced by
+// one higher up (detached), the run is written to a restart file, and a new LAMMPS that
+// reads it and defines the same compute reports the same detachment time and diameter.  A
+// compute starting afresh would not latch (it has never seen the bubble at the orifice).
+TEST(BubbleScene, DetachmentLatchSurvivesRestart)
+{
+  const std::string dir = scratch_dir("bubble_latch");
+  const std::string restart = dir + "/latch.restart";
+  const std::string gas_and_compute = R"(
+pair_style zero 0.01
+pair_coeff * *
+fix gas all fvm/gas cells 10 20 rho_s 3060 bc ylo inlet 0.05 bc yhi outlet 0
+compute bub all fvm/bubble gas orifice 0.04 0.06 start 0
+thermo_style custom step c_bub[1] c_bub[8] c_bub[9] c_bub[10]
+timestep 1e-4
+)";
+  double before[3];
+  {
+    auto lmp = make_lammps(MPI_COMM_SELF);
+    commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary f f p
+region box block 0 0.1 0 0.2 -0.0025 0.0025 units box
+create_box 1 box
+lattice sq 0.005 origin 0.5 0.5 0
+region bed block 0 0.1 0 0.16 INF INF units box
+region low block 0.02 0.08 0 0.05 INF INF units box
+region lowout block 0.02 0.08 0 0.05 INF INF units box side out
+region solid intersect 2 bed lowout
+create_atoms 1 region solid
+set_sdph all mass $(0.55*3060*0.005^2) rho $(0.55*3060) dmean 285e-6
+)" + gas_and_compute + R"(
+run 10
+region high block 0.02 0.08 0.07 0.12 INF INF units box
+delete_atoms region high
+create_atoms 1 region low
+group fill region low
+set_sdph fill mass $(0.55*3060*0.005^2) rho $(0.55*3060) dmean 285e-6
+run 10
+)");
+    auto *bub = lmp->modify->compute[lmp->modify->find_compute("bub")];
+    for (int k = 0; k < 3; k++) before[k] = bub->vector[7 + k];
+    commands(lmp.get(), "write_restart " + restart);
+  }
+  std::printf("[ bubble latch ] before the restart: detached %.0f at t = %.6g s, D_e %.4f m\n",
+              before[0], before[1], before[2]);
+  ASSERT_EQ(before[0], 1.0);
+  EXPECT_NEAR(before[1], 10 * 1e-4, 1e-12);
+  EXPECT_GT(before[2], 0.0);
+
+  auto lmp = make_lammps(MPI_COMM_SELF);
+  commands(lmp.get(), "read_restart " + restart + "\n" + gas_and_compute + "run 0\n");
+  auto *bub = lmp->modify->compute[lmp->modify->find_compute("bub")];
+  std::printf("[ bubble latch ] after the restart: detached %.0f at t = %.6g s, D_e %.4f m\n",
+              bub->vector[7], bub->vector[8], bub->vector[9]);
+  EXPECT_EQ(bub->vector[7], 1.0);
+  EXPECT_EQ(bub->vector[8], before[1]);
+  EXPECT_EQ(bub->vector[9], before[2]);
+}
