@@ -40,6 +40,21 @@ namespace fvm {
     };
     // away from the global edges every node exists (the common case: no per-node tests)
     const bool interior = b.periodic[a] || (faces ? (g0 > 0 && g1 < N) : (g0 >= 0 && g1 < N));
+    if (interior && kernel == 1.0) {
+      // the four cubic B-spline weights in closed form (they sum to one): no branches
+      const double fl = std::floor(xi), t = xi - fl, u = 1.0 - t;
+      const int first = static_cast<int>(fl) - 1 - b.lo[a];
+      if (first >= -b.g[a] && first + 4 <= b.n[a] + b.g[a]) {
+        out.first = first;
+        out.count = 4;
+        out.w[0] = u * u * u / 6.0;
+        out.w[1] = 2.0 / 3.0 - t * t + 0.5 * t * t * t;
+        out.w[2] = 2.0 / 3.0 - u * u + 0.5 * u * u * u;
+        out.w[3] = t * t * t / 6.0;
+        if (out.w[3] == 0.0) out.count = 3;    // x on a node
+        return true;
+      }
+    }
     double sum = 0.0;
     out.first = g0 - b.lo[a];
     for (int gi = g0; gi <= g1; gi++) {
