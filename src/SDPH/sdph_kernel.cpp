@@ -46,20 +46,18 @@ double cubic_spline_gradient_factor(double r, double h, int dimension)
   return 0.0;
 }
 
-namespace {
-  double wendland_norm(double h, int dimension)
-  {
-    if (dimension == 2) return 7.0 / (4.0 * M_PI * h * h);
-    return 21.0 / (16.0 * M_PI * h * h * h);
-  }
-}    // namespace
+double wendland_c2_norm(double h, int dimension)
+{
+  if (dimension == 2) return 7.0 / (4.0 * M_PI * h * h);
+  return 21.0 / (16.0 * M_PI * h * h * h);
+}
 
 double wendland_c2(double r, double h, int dimension)
 {
   const double q = r / h;
   if (q >= 2.0) return 0.0;
   const double s = 1.0 - 0.5 * q;
-  return wendland_norm(h, dimension) * s * s * s * s * (2.0 * q + 1.0);
+  return wendland_c2_norm(h, dimension) * s * s * s * s * (2.0 * q + 1.0);
 }
 
 double wendland_c2_derivative(double r, double h, int dimension)
@@ -67,7 +65,7 @@ double wendland_c2_derivative(double r, double h, int dimension)
   const double q = r / h;
   if (q >= 2.0) return 0.0;
   const double s = 1.0 - 0.5 * q;
-  return -5.0 * q * wendland_norm(h, dimension) * s * s * s / h;
+  return -5.0 * q * wendland_c2_norm(h, dimension) * s * s * s / h;
 }
 
 double wendland_c2_gradient_factor(double r, double h, int dimension)
@@ -75,7 +73,7 @@ double wendland_c2_gradient_factor(double r, double h, int dimension)
   const double q = r / h;
   if (q >= 2.0) return 0.0;
   const double s = 1.0 - 0.5 * q;
-  return -5.0 * wendland_norm(h, dimension) * s * s * s / (h * h);
+  return -5.0 * wendland_c2_norm(h, dimension) * s * s * s / (h * h);
 }
 
 }    // namespace sdph

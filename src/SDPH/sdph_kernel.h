@@ -2,6 +2,9 @@
 // as an option, the Wendland C2 kernel (Wendland 1995, Dehnen & Aly 2012); LAMMPS-free.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+
 namespace sdph {
 
 // Normalisation sigma_D of the cubic B-spline with smoothing length h (support 2h):
@@ -22,6 +25,7 @@ double cubic_spline_gradient_factor(double r, double h, int dimension);
 // Wendland C2 with support 2h: W = a_D (1 - q/2)^4 (2q + 1), a_D = 7/(4 pi h^2) in 2-D,
 // 21/(16 pi h^3) in 3-D.  Its Fourier transform is positive, so it has no pairing /
 // compressive instability at large h / dx (Dehnen & Aly 2012), unlike the B-spline.
+double wendland_c2_norm(double h, int dimension);    // a_D
 double wendland_c2(double r, double h, int dimension);
 double wendland_c2_derivative(double r, double h, int dimension);
 double wendland_c2_gradient_factor(double r, double h, int dimension);
@@ -33,5 +37,40 @@ inline double kernel_gradient_factor(Kernel kernel, double r, double h, int dime
   return kernel == Kernel::CubicSpline ? cubic_spline_gradient_factor(r, h, dimension)
                                        : wendland_c2_gradient_factor(r, h, dimension);
 }
+
+// (1/r) dW/dr of one kernel for a fixed h and dimension, for pair loops: the constants that
+// depend on h only (normalisation, 1/h) are computed once, and the call is inline, so the
+// loop pays one sqrt and a few multiplications per pair.  Same values as
+// kernel_gradient_factor up to round-off (1/h is multiplied, not divided).
+template <Kernel K> class GradientFactor {
+ public:
+  GradientFactor(double h, int dimension) :
+      inv_h(1.0 / h),
+      coefficient(K == Kernel::WendlandC2 ? -5.0 * wendland_c2_norm(h, dimension) / (h * h)
+                                          : cubic_spline_norm(h, dimension) / (h * h))
+  {
+  }
+
+  // rsq = r^2; zero for r >= 2h
+  double operator()(double rsq) const
+  {
+    const double q = std::sqrt(rsq) * inv_h;
+    if constexpr (K == Kernel::WendlandC2) {
+      // -5 a_D / h^2 (1 - q/2)^3, the clamp makes it 0 beyond the support without a branch
+      const double s = std::max(1.0 - 0.5 * q, 0.0);
+      return coefficient * s * s * s;
+    }
+    // sigma_D / h^2 {-3 + 9/4 q  (q < 1);  -3/4 (2 - q)^2 / q  (1 <= q < 2)}
+    if (q < 1.0) return coefficient * (-3.0 + 2.25 * q);
+    if (q < 2.0) {
+      const double s = 2.0 - q;
+      return -coefficient * 0.75 * s * s / q;
+    }
+    return 0.0;
+  }
+
+ private:
+  double inv_h, coefficient;
+};
 
 }    // namespace sdph

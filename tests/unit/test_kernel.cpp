@@ -94,3 +94,33 @@ TEST(Kernel, WendlandC2HandValuesIntegralAndDerivative)
                 cubic_spline_gradient_factor(r, h, dim));
     }
 }
+
+// The inline pair-loop form (constants hoisted, argument r^2) is the same function up to
+// round-off, on both sides of the cubic spline's q = 1 and of the support edge q = 2.
+TEST(Kernel, HoistedGradientFactorMatches)
+{
+  const double h = 8.55e-3;
+  const GradientFactor<Kernel::WendlandC2> wendland2(h, 2), wendland3(h, 3);
+  const GradientFactor<Kernel::CubicSpline> cubic2(h, 2), cubic3(h, 3);
+  for (double q : {0.0, 0.1, 0.7, 0.999, 1.001, 1.3, 1.9, 1.999, 2.0, 2.5}) {
+    const double r = q * h, rsq = r * r;
+    // relative to the value at r = 0: near q = 2 the factor is a small difference
+    auto tol = [](double at0) {
+      return 1e-12 * std::fabs(at0);
+    };
+    EXPECT_NEAR(wendland2(rsq), wendland_c2_gradient_factor(r, h, 2),
+                tol(wendland_c2_gradient_factor(0.0, h, 2)))
+        << q;
+    EXPECT_NEAR(wendland3(rsq), wendland_c2_gradient_factor(r, h, 3),
+                tol(wendland_c2_gradient_factor(0.0, h, 3)))
+        << q;
+    EXPECT_NEAR(cubic2(rsq), cubic_spline_gradient_factor(r, h, 2),
+                tol(cubic_spline_gradient_factor(0.0, h, 2)))
+        << q;
+    EXPECT_NEAR(cubic3(rsq), cubic_spline_gradient_factor(r, h, 3),
+                tol(cubic_spline_gradient_factor(0.0, h, 3)))
+        << q;
+  }
+  EXPECT_EQ(wendland2(4.0 * h * h * (1 + 1e-12)), 0.0);
+  EXPECT_EQ(cubic3(4.0 * h * h * (1 + 1e-12)), 0.0);
+}
