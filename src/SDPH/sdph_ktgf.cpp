@@ -8,7 +8,54 @@ namespace sdph {
 
 namespace {
   constexpr double sqrt_pi = 1.7724538509055160273;
-}
+
+  // x^y; by multiplications when y is a small whole number (the packing law's usual n = 2,
+  // p = 5), which is several times cheaper than std::pow and differs from it by round-off
+  double power(double x, double y)
+  {
+    if (y >= 0.0 && y <= 8.0 && y == std::floor(y)) {
+      double result = 1.0, base = x;
+      for (int k = static_cast<int>(y); k > 0; k >>= 1) {
+        if (k & 1) result *= base;
+        base *= base;
+      }
+      return result;
+    }
+    return std::pow(x, y);
+  }
+
+  // g0 and d g0 / d alpha together: the Lun form needs one cube root for both (the public
+  // functions, called one after the other, take three).  Same values bit for bit.
+  void radial_distribution_and_derivative(double alpha, double alpha_max, RadialDistribution model,
+                                          bool with_derivative, double &g0, double &dg0)
+  {
+    dg0 = 0.0;
+    if (model == RadialDistribution::CarnahanStarling) {
+      g0 = radial_distribution(alpha, alpha_max, model);
+      if (with_derivative) dg0 = radial_distribution_derivative(alpha, alpha_max, model);
+      return;
+    }
+    const double ratio = std::cbrt(alpha / alpha_max);
+    g0 = 1.0 / (1.0 - ratio);
+    if (with_derivative) dg0 = g0 * g0 / (3.0 * alpha_max * ratio * ratio);
+  }
+
+  // p_fr and d p_fr / d alpha together: the two powers are shared (the public functions
+  // evaluate them in each call, and the pressure beyond alpha_cap calls the derivative as
+  // well).  Same values bit for bit.
+  void packing_pressure_and_derivative(double alpha, double alpha_max, const PackingLaw &law,
+                                       double &p, double &dp)
+  {
+    p = dp = 0.0;
+    if (alpha <= law.alpha_min) return;
+    const double alpha_cap = alpha_max - law.gap;
+    const double a = std::min(alpha, alpha_cap);
+    const double pa = law.coefficient * power(a - law.alpha_min, law.exponent_n) /
+        power(alpha_max - a, law.exponent_p);
+    dp = pa * (law.exponent_n / (a - law.alpha_min) + law.exponent_p / (alpha_max - a));
+    p = alpha <= alpha_cap ? pa : pa + dp * (alpha - alpha_cap);
+  }
+}    // namespace
 
 double radial_distribution(double alpha, double alpha_max, RadialDistribution model)
 {
@@ -87,8 +134,8 @@ double packing_pressure(double alpha, double alpha_max, const PackingLaw &law)
   if (alpha <= law.alpha_min) return 0.0;
   const double alpha_cap = alpha_max - law.gap;
   const double a = std::min(alpha, alpha_cap);
-  const double p = law.coefficient * std::pow(a - law.alpha_min, law.exponent_n) /
-      std::pow(alpha_max - a, law.exponent_p);
+  const double p = law.coefficient * power(a - law.alpha_min, law.exponent_n) /
+      power(alpha_max - a, law.exponent_p);
   if (alpha <= alpha_cap) return p;
   return p + packing_pressure_derivative(alpha_cap, alpha_max, law) * (alpha - alpha_cap);
 }
@@ -97,8 +144,8 @@ double packing_pressure_derivative(double alpha, double alpha_max, const Packing
 {
   if (alpha <= law.alpha_min) return 0.0;
   const double a = std::min(alpha, alpha_max - law.gap);
-  const double p = law.coefficient * std::pow(a - law.alpha_min, law.exponent_n) /
-      std::pow(alpha_max - a, law.exponent_p);
+  const double p = law.coefficient * power(a - law.alpha_min, law.exponent_n) /
+      power(alpha_max - a, law.exponent_p);
   return p * (law.exponent_n / (a - law.alpha_min) + law.exponent_p / (alpha_max - a));
 }
 
@@ -130,10 +177,10 @@ SolidsState evaluate_solids_state(const SolidsMaterial &material, const ClosureS
   // limit (PHYSICS.md: cap g0 as alpha -> alpha_max) and in empty regions.
   const double alpha_cap = alpha_max - settings.packing_law.gap;
   const double alpha_g0 = std::clamp(s.alpha, settings.alpha_floor, alpha_cap);
-  s.g0 = radial_distribution(alpha_g0, alpha_max, settings.g0_model);
-  const double dg0 = (s.alpha > settings.alpha_floor && s.alpha < alpha_cap)
-      ? radial_distribution_derivative(alpha_g0, alpha_max, settings.g0_model)
-      : 0.0;
+  double dg0;
+  radial_distribution_and_derivative(alpha_g0, alpha_max, settings.g0_model,
+                                     s.alpha > settings.alpha_floor && s.alpha < alpha_cap, s.g0,
+                                     dg0);
 
   double dp_dalpha = 0.0;
   if (settings.kinetic_pressure) {
@@ -141,8 +188,10 @@ SolidsState evaluate_solids_state(const SolidsMaterial &material, const ClosureS
     dp_dalpha += kinetic_pressure_derivative(s.alpha, rho_s, e, s.g0, dg0, theta);
   }
   if (settings.packing) {
-    s.packing_pressure = packing_pressure(s.alpha, alpha_max, settings.packing_law);
-    dp_dalpha += packing_pressure_derivative(s.alpha, alpha_max, settings.packing_law);
+    double dp_fr;
+    packing_pressure_and_derivative(s.alpha, alpha_max, settings.packing_law, s.packing_pressure,
+                                    dp_fr);
+    dp_dalpha += dp_fr;
   }
   s.pressure = s.kinetic_pressure + s.packing_pressure;
   s.sound_speed2 = dp_dalpha / rho_s;    // d p / d rho = (d p / d alpha) / rho_s

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace sdph;
@@ -142,6 +143,35 @@ TEST(KTGF, EvaluateSolidsStateCombinesTheClosures)
   EXPECT_TRUE(std::isfinite(over.pressure) && std::isfinite(over.g0) && over.g0 > 0);
   // negative theta is read as zero
   EXPECT_EQ(evaluate_solids_state(m, s, a * rs, -1.0, d).pressure, 0.0);
+}
+
+// evaluate_solids_state shares the cube root of g0 and the powers of p_fr between a value
+// and its slope: the same numbers, bit for bit, as the separate closure functions, in every
+// regime (dilute floor, kinetic, packing, beyond alpha_cap) and for both g0 models.
+TEST(KTGF, EvaluateSolidsStateEqualsTheSeparateClosures)
+{
+  SolidsMaterial m;
+  m.rho_s = rs;
+  m.restitution = e;
+  m.alpha_max = am;
+  for (RadialDistribution model : {RadialDistribution::Lun, RadialDistribution::CarnahanStarling})
+    for (double alpha : {1e-4, 0.1, a, 0.5, 0.55, 0.6, am - 0.02, 0.62, 0.64}) {
+      ClosureSettings s;
+      s.g0_model = model;
+      const SolidsState state = evaluate_solids_state(m, s, alpha * rs, th, d);
+      const double cap = am - s.packing_law.gap;
+      const double ag = std::clamp(state.alpha, s.alpha_floor, cap);
+      const double g = radial_distribution(ag, am, model);
+      const double dg = (state.alpha > s.alpha_floor && state.alpha < cap)
+          ? radial_distribution_derivative(ag, am, model)
+          : 0.0;
+      const double p_fr = packing_pressure(state.alpha, am, s.packing_law);
+      const double dp = kinetic_pressure_derivative(state.alpha, rs, e, g, dg, th) +
+          packing_pressure_derivative(state.alpha, am, s.packing_law);
+      EXPECT_EQ(state.g0, g) << alpha;
+      EXPECT_EQ(state.packing_pressure, p_fr) << alpha;
+      EXPECT_EQ(state.sound_speed2, dp / rs) << alpha;
+    }
 }
 
 TEST(KTGF, HaffTimeAndTimeSteps)
