@@ -7,6 +7,10 @@
    2. per particle: KTGF closures, stress sigma_i = -p_s I + tau_s, sound speed,
       conductivities, collisional dissipation; forward comm to the ghosts;
    3. pair forces, continuity, stress work, conduction of Theta and of heat.
+
+   Passes 1 and 3 are compiled per dimension.  In 2-D LAMMPS keeps z = 0 and fix enforce2d
+   (or the pair itself, whose z force is then zero) keeps v_z = 0, so every z term of the
+   3-D formulas is exactly zero: the 2-D passes leave them out and give the same numbers.
 ------------------------------------------------------------------------- */
 
 #include "pair_sdph_ktgf.h"
@@ -41,6 +45,24 @@ constexpr int stress_comm_size = 10;    // sigma (6), c, k_Theta, k_heat, p_fr
 
 enum { XX, YY, ZZ, XY, XZ, YZ };
 
+// the velocity-gradient components a 2-D pass fills: xx xy yx yy (comm_reverse = 4)
+constexpr int gradv_2d[4] = {0, 1, 3, 4};
+// the stress components a 2-D force pass reads (forward comm 3 + 4 instead of 6 + 4)
+constexpr int stress_2d[3] = {XX, YY, XY};
+
+// t = S . g for the symmetric S (xx yy zz xy xz yz); in 2-D g_z = 0 and t_z is not needed
+template <int DIM> inline void contract(const double *S, const double *g, double *t)
+{
+  if constexpr (DIM == 2) {
+    t[0] = S[XX] * g[0] + S[XY] * g[1];
+    t[1] = S[XY] * g[0] + S[YY] * g[1];
+  } else {
+    t[0] = S[XX] * g[0] + S[XY] * g[1] + S[XZ] * g[2];
+    t[1] = S[XY] * g[0] + S[YY] * g[1] + S[YZ] * g[2];
+    t[2] = S[XZ] * g[0] + S[YZ] * g[1] + S[ZZ] * g[2];
+  }
+}
+
 bool yes_no(const char *value, const char *keyword, LAMMPS *lmp)
 {
   const std::string v = value;
@@ -58,9 +80,9 @@ PairSDPHKTGF::PairSDPHKTGF(LAMMPS *lmp) :
     Pair(lmp), h(0.0), av_alpha(0.1), av_beta(0.2), cfl(0.25), diffusion_number(0.125),
     production(true), heat(true), dt_check(DtCheck::WARN), kernel(sdph::Kernel::CubicSpline),
     rho_s(nullptr), restitution(nullptr), friction_angle(nullptr), alpha_max(nullptr), c_s(nullptr),
-    kappa_s(nullptr), nmax(0), gradv(nullptr), stress(nullptr), sound_speed(nullptr),
+    kappa_s(nullptr), nmax(0), gradv(nullptr), stress_rho2(nullptr), sound_speed(nullptr),
     theta_conductivity(nullptr), heat_conductivity(nullptr), pressure(nullptr),
-    packing_pressure(nullptr), dt_limit(infinity), dt_sound(infinity), dt_diffusion(infinity),
+    packing_rho2(nullptr), dt_limit(infinity), dt_sound(infinity), dt_diffusion(infinity),
     max_sound_speed(0.0), dt_reported(false), dt_warned(false)
 {
   single_enable = 0;
@@ -74,12 +96,12 @@ PairSDPHKTGF::PairSDPHKTGF(LAMMPS *lmp) :
 PairSDPHKTGF::~PairSDPHKTGF()
 {
   memory->destroy(gradv);
-  memory->destroy(stress);
+  memory->destroy(stress_rho2);
   memory->destroy(sound_speed);
   memory->destroy(theta_conductivity);
   memory->destroy(heat_conductivity);
   memory->destroy(pressure);
-  memory->destroy(packing_pressure);
+  memory->destroy(packing_rho2);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -393,6 +415,10 @@ void PairSDPHKTGF::init_style()
                    "pair_style sdph/ktgf without fix sdph: vest, rho, theta and temp are "
                    "not integrated");
 
+  // the comms carry what a pass of this dimension fills or reads
+  comm_reverse = domain->dimension == 2 ? 4 : 9;
+  comm_forward = domain->dimension == 2 ? stress_comm_size - 3 : stress_comm_size;
+
   neighbor->request(this, instance_me);
   dt_reported = dt_warned = false;
 }
@@ -411,19 +437,19 @@ void PairSDPHKTGF::grow_peratom()
   if (atom->nmax <= nmax) return;
   nmax = atom->nmax;
   memory->destroy(gradv);
-  memory->destroy(stress);
+  memory->destroy(stress_rho2);
   memory->destroy(sound_speed);
   memory->destroy(theta_conductivity);
   memory->destroy(heat_conductivity);
   memory->destroy(pressure);
-  memory->destroy(packing_pressure);
+  memory->destroy(packing_rho2);
   memory->create(gradv, nmax, 9, "pair:gradv");
-  memory->create(stress, nmax, 6, "pair:stress");
+  memory->create(stress_rho2, nmax, 6, "pair:stress_rho2");
   memory->create(sound_speed, nmax, "pair:sound_speed");
   memory->create(theta_conductivity, nmax, "pair:theta_conductivity");
   memory->create(heat_conductivity, nmax, "pair:heat_conductivity");
   memory->create(pressure, nmax, "pair:pressure");
-  memory->create(packing_pressure, nmax, "pair:packing_pressure");
+  memory->create(packing_rho2, nmax, "pair:packing_rho2");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -434,14 +460,28 @@ void PairSDPHKTGF::compute(int eflag, int vflag)
   grow_peratom();
   const int newton = force->newton_pair;
 
-  velocity_gradient_pass(newton);
+  const bool wendland = kernel == sdph::Kernel::WendlandC2;
+  if (domain->dimension == 2) {
+    if (wendland)
+      velocity_gradient_pass<2, sdph::Kernel::WendlandC2>(newton);
+    else
+      velocity_gradient_pass<2, sdph::Kernel::CubicSpline>(newton);
+  } else {
+    if (wendland)
+      velocity_gradient_pass<3, sdph::Kernel::WendlandC2>(newton);
+    else
+      velocity_gradient_pass<3, sdph::Kernel::CubicSpline>(newton);
+  }
   if (newton) comm->reverse_comm_pair(this);    // gradient contributions of ghosts
 
   double local_dt[2] = {infinity, infinity}, local_cmax = 0.0;
   stress_pass(local_dt[0], local_dt[1], local_cmax);
   comm->forward_comm_pair(this);    // stress, c, conductivities, p_fr to the ghosts
 
-  force_pass(newton);
+  if (domain->dimension == 2)
+    force_pass<2>(newton);
+  else
+    force_pass<3>(newton);
   if (vflag_fdotr) virial_fdotr_compute();
 
   check_time_step(local_dt[0], local_dt[1], local_cmax);
@@ -451,17 +491,19 @@ void PairSDPHKTGF::compute(int eflag, int vflag)
    pass 1: (grad v)_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij  (PHYSICS.md 2)
 ------------------------------------------------------------------------- */
 
-void PairSDPHKTGF::velocity_gradient_pass(int newton_pair)
+template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pass(int newton_pair)
 {
   double **x = atom->x, **vest = atom->vest;
   double *rmass = atom->rmass, *rho = atom->rho;
   const int nlocal = atom->nlocal;
   const int nzero = newton_pair ? nlocal + atom->nghost : nlocal;
-  const int dimension = domain->dimension;
   const double cutsq_all = 4.0 * h * h;
+  const sdph::GradientFactor<KERNEL> kernel_factor(h, DIM);
+  double **const grad = gradv;    // a local: not reloaded from `this` after every store
 
+  // the components a 2-D pass never fills (z rows and columns) stay zero
   for (int i = 0; i < nzero; i++)
-    for (int k = 0; k < 9; k++) gradv[i][k] = 0.0;
+    for (int k = 0; k < 9; k++) grad[i][k] = 0.0;
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -469,33 +511,44 @@ void PairSDPHKTGF::velocity_gradient_pass(int newton_pair)
   size_t npairs = 0;
   for (int ii = 0; ii < inum; ii++) npairs += numneigh[ilist[ii]];
   pair_factor.resize(npairs);
+  double *factor = pair_factor.data();
 
   size_t k_pair = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++, k_pair++) {
+    const int jnum = numneigh[i];
+    const double *xi = x[i], *vi = vest[i];
+    const double wmi = rmass[i] / rho[i];
+    // i's sum in registers: gradv[j] may be written in between, so the compiler could not
+    // keep gradv[i] there itself
+    double gi[DIM * DIM];
+    for (int k = 0; k < DIM * DIM; k++) gi[k] = 0.0;
+    for (int jj = 0; jj < jnum; jj++, k_pair++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
+      double del[DIM];
+      for (int a = 0; a < DIM; a++) del[a] = xi[a] - x[j][a];
+      double rsq = del[0] * del[0];
+      for (int a = 1; a < DIM; a++) rsq += del[a] * del[a];
       // the kernel factor is kept for the force pass (same list, same order)
-      pair_factor[k_pair] =
-          rsq < cutsq_all ? sdph::kernel_gradient_factor(kernel, sqrt(rsq), h, dimension) : 0.0;
-      const double wf = pair_factor[k_pair];
+      const double wf = rsq < cutsq_all ? kernel_factor(rsq) : 0.0;
+      factor[k_pair] = wf;
       if (wf == 0.0) continue;
-      const double dv[3] = {vest[j][0] - vest[i][0], vest[j][1] - vest[i][1],
-                            vest[j][2] - vest[i][2]};
+      double dv[DIM];
+      for (int a = 0; a < DIM; a++) dv[a] = vest[j][a] - vi[a];
       // grad_i W_ij = del wf; the j side has (v_i - v_j) (x) grad_j W_ji = dv (x) del wf too
-      const double wi = rmass[j] / rho[j] * wf, wj = rmass[i] / rho[i] * wf;
-      double *gi = gradv[i];
-      for (int a = 0; a < 3; a++)
-        for (int b = 0; b < 3; b++) gi[3 * a + b] += wi * dv[a] * del[b];
+      const double wi = rmass[j] / rho[j] * wf, wj = wmi * wf;
+      for (int a = 0; a < DIM; a++)
+        for (int b = 0; b < DIM; b++) gi[DIM * a + b] += wi * dv[a] * del[b];
       if (newton_pair || j < nlocal) {
-        double *gj = gradv[j];
-        for (int a = 0; a < 3; a++)
-          for (int b = 0; b < 3; b++) gj[3 * a + b] += wj * dv[a] * del[b];
+        double *gj = grad[j];
+        for (int a = 0; a < DIM; a++)
+          for (int b = 0; b < DIM; b++) gj[3 * a + b] += wj * dv[a] * del[b];
       }
     }
+    double *g = grad[i];
+    for (int a = 0; a < DIM; a++)
+      for (int b = 0; b < DIM; b++) g[3 * a + b] += gi[DIM * a + b];
   }
 }
 
@@ -535,21 +588,26 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
     // sigma = -p I + alpha mu (grad v + grad v^T) + alpha (lambda - 2/3 mu) div v I  (T1-6)
     const double shear = 2.0 * s.alpha * mu;
     const double normal = -s.pressure + s.alpha * (s.bulk_viscosity - 2.0 / 3.0 * mu) * divv;
-    stress[i][XX] = normal + shear * D[0][0];
-    stress[i][YY] = normal + shear * D[1][1];
-    stress[i][ZZ] = normal + shear * D[2][2];
-    stress[i][XY] = shear * D[0][1];
-    stress[i][XZ] = shear * D[0][2];
-    stress[i][YZ] = shear * D[1][2];
+    double sigma[6];
+    sigma[XX] = normal + shear * D[0][0];
+    sigma[YY] = normal + shear * D[1][1];
+    sigma[ZZ] = normal + shear * D[2][2];
+    sigma[XY] = shear * D[0][1];
+    sigma[XZ] = shear * D[0][2];
+    sigma[YZ] = shear * D[1][2];
+    // the force pass needs sigma / rho^2 and p_fr / rho^2: scaled once per particle here
+    // instead of once per pair there
+    const double inv_rho2 = 1.0 / (rho[i] * rho[i]);
+    for (int k = 0; k < 6; k++) stress_rho2[i][k] = sigma[k] * inv_rho2;
     sound_speed[i] = sqrt(std::max(s.sound_speed2, 0.0));
     theta_conductivity[i] = s.conductivity;
     heat_conductivity[i] = heat ? s.alpha * m.conductivity : 0.0;
     pressure[i] = s.pressure;
-    packing_pressure[i] = s.packing_pressure;
+    packing_rho2[i] = s.packing_pressure * inv_rho2;
 
     bool finite = std::isfinite(sound_speed[i]) && std::isfinite(s.conductivity) &&
         std::isfinite(s.dissipation);
-    for (int k = 0; k < 6; k++) finite = finite && std::isfinite(stress[i][k]);
+    for (int k = 0; k < 6; k++) finite = finite && std::isfinite(sigma[k]);
     if (!finite)
       error->one(FLERR,
                  "pair_style sdph/ktgf: non-finite stress at atom {} (rho {}, theta {}, dmean {}) "
@@ -585,7 +643,7 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
    c_s dT_i       += (1/rho_i) div(k grad T)                    (Cleary-Monaghan)
 ------------------------------------------------------------------------- */
 
-void PairSDPHKTGF::force_pass(int newton_pair)
+template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
 {
   auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
   double **x = atom->x, **vest = atom->vest, **f = atom->f;
@@ -594,6 +652,19 @@ void PairSDPHKTGF::force_pass(int newton_pair)
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
   const double eta2 = 0.01 * h * h;
+  const double *factor = pair_factor.data();
+  const double third = 1.0 / 3.0;
+  // members as locals: the compiler cannot tell that the writes to f, drho, ... leave them
+  // unchanged, and would reload each one from `this` for every pair
+  double **const sigma = stress_rho2;
+  const double *const c = sound_speed, *const p_fr = packing_rho2;
+  const double *const k_theta = theta_conductivity, *const k_heat = heat_conductivity;
+  const double alpha = av_alpha, beta = av_beta, hh = h;
+  const bool work_to_theta = production, tally = evflag;
+  // 1 / c_s per type: a multiplication per pair instead of a division
+  inv_heat_capacity.resize(atom->ntypes + 1);
+  for (int t = 1; t <= atom->ntypes; t++) inv_heat_capacity[t] = 1.0 / c_s[t];
+  const double *inv_cs = inv_heat_capacity.data();
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -602,74 +673,95 @@ void PairSDPHKTGF::force_pass(int newton_pair)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const double mi = rmass[i], rhoi = rho[i];
-    const double inv_rhoi2 = 1.0 / (rhoi * rhoi);
+    const double *xi = x[i], *vi = vest[i], *si = sigma[i];
+    const double ci = c[i], pi_fr = p_fr[i];
+    const double kti = k_theta[i], khi = k_heat[i];
+    const double thetai = theta[i], tempi = temp[i];
+    const double inv_ci = inv_cs[type[i]];
     const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++, k_pair++) {
-      const double wf = pair_factor[k_pair];    // from the velocity-gradient pass
+    const int jnum = numneigh[i];
+    // i's sums in registers (f, drho, dtheta, dtemp of j are written in between)
+    double fi[DIM], drhoi = 0.0, dthetai = 0.0, dtempi = 0.0;
+    for (int a = 0; a < DIM; a++) fi[a] = 0.0;
+    for (int jj = 0; jj < jnum; jj++, k_pair++) {
+      const double wf = factor[k_pair];    // from the velocity-gradient pass
       if (wf == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
-      const double del[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double rsq = del[0] * del[0] + del[1] * del[1] + del[2] * del[2];
-      const double gw[3] = {del[0] * wf, del[1] * wf, del[2] * wf};
-      const double vij[3] = {vest[i][0] - vest[j][0], vest[i][1] - vest[j][1],
-                             vest[i][2] - vest[j][2]};
+      double del[DIM], gw[DIM], vij[DIM];
+      for (int a = 0; a < DIM; a++) {
+        del[a] = xi[a] - x[j][a];
+        gw[a] = del[a] * wf;
+        vij[a] = vi[a] - vest[j][a];
+      }
+      // sums start from their first term, not from 0.0 (x + 0.0 is not free in IEEE)
+      double rsq = del[0] * del[0], vr = vij[0] * del[0];
+      for (int a = 1; a < DIM; a++) {
+        rsq += del[a] * del[a];
+        vr += vij[a] * del[a];
+      }
       const double mj = rmass[j], rhoj = rho[j];
-      const double inv_rhoj2 = 1.0 / (rhoj * rhoj);
+      const double inv_r2 = 1.0 / (rsq + eta2);
 
       // Monaghan artificial viscosity for approaching pairs
       double pi_ij = 0.0;
-      const double vr = vij[0] * del[0] + vij[1] * del[1] + vij[2] * del[2];
       if (vr < 0.0) {
-        const double mu = h * vr / (rsq + eta2);
-        const double c_ij = 0.5 * (sound_speed[i] + sound_speed[j]);
-        pi_ij = (-av_alpha * c_ij * mu + av_beta * mu * mu) / (0.5 * (rhoi + rhoj));
+        const double mu = hh * vr * inv_r2;
+        const double c_ij = 0.5 * (ci + c[j]);
+        pi_ij = (-alpha * c_ij * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
       }
 
       // S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, t = S . grad_i W_ij
-      double S[6];
-      for (int k = 0; k < 6; k++) S[k] = stress[i][k] * inv_rhoi2 + stress[j][k] * inv_rhoj2;
-      S[XX] -= pi_ij;
-      S[YY] -= pi_ij;
-      S[ZZ] -= pi_ij;
-      const double t[3] = {S[XX] * gw[0] + S[XY] * gw[1] + S[XZ] * gw[2],
-                           S[XY] * gw[0] + S[YY] * gw[1] + S[YZ] * gw[2],
-                           S[XZ] * gw[0] + S[YZ] * gw[1] + S[ZZ] * gw[2]};
+      const double *sj = sigma[j];
+      double S[6], t[DIM];
+      S[XX] = si[XX] + sj[XX] - pi_ij;
+      S[YY] = si[YY] + sj[YY] - pi_ij;
+      S[XY] = si[XY] + sj[XY];
+      if constexpr (DIM == 3) {
+        S[ZZ] = si[ZZ] + sj[ZZ] - pi_ij;
+        S[XZ] = si[XZ] + sj[XZ];
+        S[YZ] = si[YZ] + sj[YZ];
+      }
+      contract<DIM>(S, gw, t);
       const double mm = mi * mj;
-      const double fpair[3] = {mm * t[0], mm * t[1], mm * t[2]};
-      const double vgw = vij[0] * gw[0] + vij[1] * gw[1] + vij[2] * gw[2];
+      double fpair[3] = {0.0, 0.0, 0.0};
+      for (int a = 0; a < DIM; a++) fpair[a] = mm * t[a];
+      double vgw = vij[0] * gw[0], work = vij[0] * t[0];
+      for (int a = 1; a < DIM; a++) {
+        vgw += vij[a] * gw[a];
+        work += vij[a] * t[a];
+      }
       // work on the mean flow that becomes granular heat: all of it but that of the packing
       // pressure, which is elastic (stored as e_el(rho) = int p_fr / rho^2 drho)
-      const double work = vij[0] * t[0] + vij[1] * t[1] + vij[2] * t[2] +
-          (packing_pressure[i] * inv_rhoi2 + packing_pressure[j] * inv_rhoj2) * vgw;
+      work += (pi_fr + p_fr[j]) * vgw;
 
       // conduction (Cleary & Monaghan 1999): r_ij . grad_i W_ij = rsq wf
-      const double cond = 4.0 * rsq * wf / ((rsq + eta2) * rhoi * rhoj);
+      const double cond = 4.0 * rsq * wf * inv_r2 / (rhoi * rhoj);
       double q_theta = 0.0, q_heat = 0.0;
-      const double kti = theta_conductivity[i], ktj = theta_conductivity[j];
-      if (kti + ktj > 0.0) q_theta = cond * kti * ktj / (kti + ktj) * (theta[i] - theta[j]);
-      const double khi = heat_conductivity[i], khj = heat_conductivity[j];
-      if (khi + khj > 0.0) q_heat = cond * khi * khj / (khi + khj) * (temp[i] - temp[j]);
+      const double ktj = k_theta[j];
+      if (kti + ktj > 0.0) q_theta = cond * kti * ktj / (kti + ktj) * (thetai - theta[j]);
+      const double khj = k_heat[j];
+      if (khi + khj > 0.0) q_heat = cond * khi * khj / (khi + khj) * (tempi - temp[j]);
 
-      f[i][0] += fpair[0];
-      f[i][1] += fpair[1];
-      f[i][2] += fpair[2];
-      drho[i] += mj * vgw;
-      if (production) dtheta[i] -= mj * work / 3.0;
-      dtheta[i] += 2.0 / 3.0 * mj * q_theta;
-      dtemp[i] += mj * q_heat / c_s[type[i]];
+      for (int a = 0; a < DIM; a++) fi[a] += fpair[a];
+      drhoi += mj * vgw;
+      if (work_to_theta) dthetai -= mj * work * third;
+      dthetai += 2.0 / 3.0 * mj * q_theta;
+      dtempi += mj * q_heat * inv_ci;
       if (newton_pair || j < nlocal) {
-        f[j][0] -= fpair[0];
-        f[j][1] -= fpair[1];
-        f[j][2] -= fpair[2];
+        for (int a = 0; a < DIM; a++) f[j][a] -= fpair[a];
         drho[j] += mi * vgw;
-        if (production) dtheta[j] -= mi * work / 3.0;
+        if (work_to_theta) dtheta[j] -= mi * work * third;
         dtheta[j] -= 2.0 / 3.0 * mi * q_theta;
-        dtemp[j] -= mi * q_heat / c_s[type[j]];
+        dtemp[j] -= mi * q_heat * inv_cs[type[j]];
       }
-      if (evflag)
+      if (tally)
         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], del[0],
-                     del[1], del[2]);
+                     del[1], DIM == 3 ? del[DIM - 1] : 0.0);    // z: 0 in 2-D
     }
+    for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
+    drho[i] += drhoi;
+    dtheta[i] += dthetai;
+    dtemp[i] += dtempi;
   }
 }
 
@@ -718,11 +810,14 @@ int PairSDPHKTGF::pack_forward_comm(int n, int *list_, double *buf, int, int *)
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list_[k];
-    for (int c = 0; c < 6; c++) buf[m++] = stress[j][c];
+    if (comm_forward < stress_comm_size)
+      for (int c : stress_2d) buf[m++] = stress_rho2[j][c];
+    else
+      for (int c = 0; c < 6; c++) buf[m++] = stress_rho2[j][c];
     buf[m++] = sound_speed[j];
     buf[m++] = theta_conductivity[j];
     buf[m++] = heat_conductivity[j];
-    buf[m++] = packing_pressure[j];
+    buf[m++] = packing_rho2[j];
   }
   return m;
 }
@@ -731,19 +826,26 @@ void PairSDPHKTGF::unpack_forward_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    for (int c = 0; c < 6; c++) stress[i][c] = buf[m++];
+    if (comm_forward < stress_comm_size)
+      for (int c : stress_2d) stress_rho2[i][c] = buf[m++];
+    else
+      for (int c = 0; c < 6; c++) stress_rho2[i][c] = buf[m++];
     sound_speed[i] = buf[m++];
     theta_conductivity[i] = buf[m++];
     heat_conductivity[i] = buf[m++];
-    packing_pressure[i] = buf[m++];
+    packing_rho2[i] = buf[m++];
   }
 }
 
 int PairSDPHKTGF::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
-  for (int i = first; i < first + n; i++)
-    for (int c = 0; c < 9; c++) buf[m++] = gradv[i][c];
+  for (int i = first; i < first + n; i++) {
+    if (comm_reverse == 4)
+      for (int c : gradv_2d) buf[m++] = gradv[i][c];
+    else
+      for (int c = 0; c < 9; c++) buf[m++] = gradv[i][c];
+  }
   return m;
 }
 
@@ -752,7 +854,10 @@ void PairSDPHKTGF::unpack_reverse_comm(int n, int *list_, double *buf)
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list_[k];
-    for (int c = 0; c < 9; c++) gradv[j][c] += buf[m++];
+    if (comm_reverse == 4)
+      for (int c : gradv_2d) gradv[j][c] += buf[m++];
+    else
+      for (int c = 0; c < 9; c++) gradv[j][c] += buf[m++];
   }
 }
 

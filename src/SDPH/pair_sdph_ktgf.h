@@ -66,13 +66,14 @@ class PairSDPHKTGF : public Pair {
   // per atom (local + ghost), grown with atom->nmax
   int nmax;
   double **gradv;                     // (grad v)_ab = d v_a / d x_b, row-major 9 values
-  double **stress;                    // sigma: xx yy zz xy xz yz
+  double **stress_rho2;               // sigma / rho^2: xx yy zz xy xz yz (the force pass's form)
   double *sound_speed;                // c = sqrt(d p_s / d rho)
   double *theta_conductivity;         // k_Theta
   double *heat_conductivity;          // alpha_s kappa_s
   double *pressure;                   // p_s (local atoms; diagnostics)
-  double *packing_pressure;           // p_fr, whose work is elastic, not granular heat
+  double *packing_rho2;               // p_fr / rho^2: its work is elastic, not granular heat
   std::vector<double> pair_factor;    // (1/r) dW/dr of each listed pair, pass 1 -> pass 3
+  std::vector<double> inv_heat_capacity;    // 1 / c_s per type, for the force pass
 
   // time-step limits of the last force computation (all ranks)
   double dt_limit, dt_sound, dt_diffusion, max_sound_speed;
@@ -83,9 +84,11 @@ class PairSDPHKTGF : public Pair {
   void set_material(int ilo, int ihi, const sdph::SolidsMaterial &, const std::string &where);
   sdph::SolidsMaterial read_material_file(const std::string &file, const std::string &name);
   sdph::SolidsMaterial material(int type) const;
-  void velocity_gradient_pass(int newton_pair);
+  // the pair passes are compiled per dimension (and kernel): in 2-D the z parts of every
+  // vector and tensor are zero, and skipping them is most of the saving
+  template <int DIM, sdph::Kernel KERNEL> void velocity_gradient_pass(int newton_pair);
   void stress_pass(double &local_dt_sound, double &local_dt_diffusion, double &local_cmax);
-  void force_pass(int newton_pair);
+  template <int DIM> void force_pass(int newton_pair);
   void check_time_step(double, double, double);
 };
 
