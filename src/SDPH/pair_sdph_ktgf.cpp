@@ -505,6 +505,12 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
   for (int i = 0; i < nzero; i++)
     for (int k = 0; k < 9; k++) grad[i][k] = 0.0;
 
+  // m / rho of every particle once, not one division per pair
+  const int nall = nlocal + atom->nghost;
+  particle_volume.resize(nall);
+  double *volume = particle_volume.data();
+  for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
+
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
@@ -519,7 +525,7 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     const double *xi = x[i], *vi = vest[i];
-    const double wmi = rmass[i] / rho[i];
+    const double wmi = volume[i];
     // i's sum in registers: gradv[j] may be written in between, so the compiler could not
     // keep gradv[i] there itself
     double gi[DIM * DIM];
@@ -537,7 +543,7 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
       double dv[DIM];
       for (int a = 0; a < DIM; a++) dv[a] = vest[j][a] - vi[a];
       // grad_i W_ij = del wf; the j side has (v_i - v_j) (x) grad_j W_ji = dv (x) del wf too
-      const double wi = rmass[j] / rho[j] * wf, wj = wmi * wf;
+      const double wi = volume[j] * wf, wj = wmi * wf;
       for (int a = 0; a < DIM; a++)
         for (int b = 0; b < DIM; b++) gi[DIM * a + b] += wi * dv[a] * del[b];
       if (newton_pair || j < nlocal) {
