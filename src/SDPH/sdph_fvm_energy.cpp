@@ -14,6 +14,7 @@ namespace fvm {
     const std::size_t n = s.block.size;
     T.assign(n, initial_temp);
     alpha_prev = s.alpha;
+    rho_prev = s.rho;
     pending.assign(n, 0.0);
     energy.assign(n, 0.0);
     flux_sum.assign(n, 0.0);
@@ -36,6 +37,25 @@ namespace fvm {
     return tb.temp;
   }
 
+  void GasEnergy::set_ideal_density(GasSolver &solver, double p_ref, double molar_mass) const
+  {
+    const Block &b = s.block;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          solver.rho[q] = ideal_gas_density(p_ref, molar_mass, T[q]);
+        }
+    for (int f = 0; f < 6; f++) {
+      solver.bc[f].density = ideal_gas_density(p_ref, molar_mass, bc[f].temp);
+      for (std::size_t p = 0; p < solver.bc[f].patches.size(); p++)
+        solver.bc[f].patches[p].density = ideal_gas_density(
+            p_ref, molar_mass, p < bc[f].patch_temp.size() ? bc[f].patch_temp[p] : bc[f].temp);
+    }
+    solver.variable_density = true;
+    solver.update_density();
+  }
+
   void GasEnergy::update_ghosts()
   {
     // Only the halo between ranks (and periodic images) is needed: the boundary faces are
@@ -46,12 +66,12 @@ namespace fvm {
   double GasEnergy::local_enthalpy() const
   {
     const Block &b = s.block;
-    const double c = s.gas.rho * cp * b.cell_volume();
     double e = 0.0;
     for (int kk = 0; kk < b.n[2]; kk++)
       for (int j = 0; j < b.n[1]; j++)
         for (int i = 0; i < b.n[0]; i++) {
           const std::size_t q = b.idx(i, j, kk);
+          const double c = rho_prev[q] * cp * b.cell_volume();
           e += c * alpha_prev[q] * T[q] + pending[q];
         }
     return e;
@@ -73,8 +93,15 @@ namespace fvm {
   EnergyReport GasEnergy::step(double dt)
   {
     const Block &b = s.block;
-    const double V = b.cell_volume(), rho = s.gas.rho;
+    const double V = b.cell_volume();
     EnergyReport rep;
+    // gas mass per volume of cell q at the fraction w of the step: alpha rho going linearly
+    // from the previous step's to the solver's (the cell mass of the solver's continuity)
+    auto mass = [&](std::size_t q, double w) {
+      if (!s.variable_density) return s.gas.rho * (alpha_prev[q] + w * (s.alpha[q] - alpha_prev[q]));
+      const double m0 = alpha_prev[q] * rho_prev[q];
+      return m0 + w * (s.alpha[q] * s.rho[q] - m0);
+    };
 
     // Heat flux [W] along +d through face slot f of axis d (between cells f - s_d and f), at
     // the current T; sets `out_low` / `out_high` to the coefficients [W/K] with which the
@@ -85,7 +112,7 @@ namespace fvm {
       const int sd = b.stride[d];
       const std::size_t f = b.idx(i, j, kk);
       const double area = V / b.h[d];
-      const double F = rho * s.alpha_face[d][f] * s.u[d][f] * area;    // kg/s along +d
+      const double F = s.mass_flux(d, f);    // kg/s along +d
       const int ijk[3] = {i, j, kk};
       const bool low_edge = !b.periodic[d] && b.at_low(d) && ijk[d] == 0;
       const bool high_edge = !b.periodic[d] && b.at_high(d) && ijk[d] == b.n[d];
@@ -152,7 +179,7 @@ namespace fvm {
       for (int j = 0; j < b.n[1]; j++)
         for (int i = 0; i < b.n[0]; i++) {
           const std::size_t q = b.idx(i, j, kk);
-          const double cap = rho * cp * V * std::min(alpha_prev[q], s.alpha[q]);
+          const double cap = cp * V * std::min(mass(q, 0.0), mass(q, 1.0));
           worst = std::max(worst, dt * outflow[q] / cap);
         }
     worst = s.ex.max(worst);
@@ -192,12 +219,10 @@ namespace fvm {
         for (int j = 0; j < b.n[1]; j++)
           for (int i = 0; i < b.n[0]; i++) {
             const std::size_t q = b.idx(i, j, kk);
-            const double a0 = alpha_prev[q] + w0 * (s.alpha[q] - alpha_prev[q]);
-            const double a1 = alpha_prev[q] + w1 * (s.alpha[q] - alpha_prev[q]);
             const double share = pending[q] / nsub;
             if (m == 0) sums[1] += pending[q];
-            const double e = rho * cp * V * a0 * T[q] + h * flux_sum[q] + share;
-            T[q] = e / (rho * cp * V * a1);
+            const double e = cp * V * mass(q, w0) * T[q] + h * flux_sum[q] + share;
+            T[q] = e / (cp * V * mass(q, w1));
           }
     }
     s.ex.sum(sums, 2);
@@ -205,6 +230,7 @@ namespace fvm {
     rep.deposited_heat = sums[1];
     std::fill(pending.begin(), pending.end(), 0.0);
     alpha_prev = s.alpha;
+    rho_prev = s.rho;
     update_ghosts();
     return rep;
   }

@@ -17,6 +17,14 @@
 // Because every face flux is added to one cell and subtracted from the other, and the heat
 // from the particles is added as an energy, the total gas enthalpy changes by exactly the
 // boundary fluxes plus the deposited heat, to round-off, whatever the sub-cycling.
+//
+// Ideal gas (low-Mach form, doc/fix_fvm_gas_energy.rst "Ideal-gas density"): rho_g =
+// p_ref M / (R T_g) per cell, p_ref the constant thermodynamic pressure (the domain needs an
+// outlet), the solver's pressure the dynamic part.  set_ideal_density() gives the solver the density of the current T before a
+// gas step (lagged by one gas step), inlets the density at their inlet temperature.  The
+// energy step then uses the cell mass alpha rho V of the solver's continuity: it goes
+// linearly from the previous step's alpha_prev rho_prev V to the current alpha rho V, so a
+// uniform temperature stays uniform as the gas expands.
 #pragma once
 
 #include "sdph_fvm_solver.h"
@@ -36,6 +44,14 @@ namespace fvm {
     double temp = 0.0;     // wall (fixed) or inlet temperature [K]
     std::vector<double> patch_temp;
   };
+
+  constexpr double kGasConstant = 8.314462618;    // J/mol/K
+
+  // Density of an ideal gas at pressure p [Pa], molar mass M [kg/mol], temperature T [K].
+  inline double ideal_gas_density(double p, double molar_mass, double temp)
+  {
+    return p * molar_mass / (kGasConstant * temp);
+  }
 
   struct EnergyReport {
     int substeps = 0;
@@ -63,12 +79,17 @@ namespace fvm {
     void local_means(double &alpha_v_t, double &alpha_v) const;
     // Inlet temperature of the boundary face at the given tangential coordinates.
     double inlet_temperature(int axis, int side, const double tangential[2]) const;
+    // Ideal gas: set solver.rho (and the inlet densities, at the inlet temperatures) from T
+    // at the thermodynamic pressure p_ref [Pa] and molar mass [kg/mol], and mark the
+    // solver's density variable.  `solver` must be the solver this equation was made with.
+    void set_ideal_density(GasSolver &solver, double p_ref, double molar_mass) const;
 
     const GasSolver &s;
     double cp, k;
     std::array<ThermalBc, 6> bc;
     std::vector<double> T;             // cell temperature [K]
     std::vector<double> alpha_prev;    // cell gas fraction at which T was last advanced
+    std::vector<double> rho_prev;      // cell gas density at which T was last advanced
     std::vector<double> pending;       // J per cell waiting for the next gas step
 
    private:

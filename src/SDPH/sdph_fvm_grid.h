@@ -27,12 +27,14 @@ namespace fvm {
     double lo[2] = {0.0, 0.0};
     double hi[2] = {0.0, 0.0};
     double velocity = 0.0;    // superficial velocity into the domain [m/s]
+    double density = 0.0;     // density of the gas entering (variable density only) [kg/m3]
   };
 
   struct FaceBc {
     Bc type = Bc::wall;
     double velocity = 0.0;    // inlet: superficial velocity into the domain [m/s]
     double pressure = 0.0;    // outlet: static pressure [Pa]
+    double density = 0.0;     // inlet: density of the gas entering (variable density only)
     std::vector<InletPatch> patches;
   };
 

@@ -32,6 +32,8 @@ namespace fvm {
     alpha.assign(n, 1.0);
     alpha_old.assign(n, 1.0);
     p.assign(n, 0.0);
+    rho.assign(n, gas.rho);
+    rho_old.assign(n, gas.rho);
     pcorr.assign(n, 0.0);
     owned_cells.assign(n, 0);
     for (int d = 0; d < 3; d++) {
@@ -41,6 +43,8 @@ namespace fvm {
       }
       alpha_face[d].assign(n, 1.0);
       alpha_face_old[d].assign(n, 1.0);
+      rho_face[d].assign(n, gas.rho);
+      rho_face_old[d].assign(n, gas.rho);
       u[d].assign(n, 0.0);
       u_old[d].assign(n, 0.0);
       drag_k[d].assign(n, 0.0);
@@ -97,6 +101,60 @@ namespace fvm {
       if (inside) return patch.velocity;
     }
     return f.velocity;
+  }
+
+  double GasSolver::inlet_density(int axis, int side, const double t[2]) const
+  {
+    const FaceBc &f = bc[face_id(axis, side)];
+    const int ntan = block.dim - 1;
+    for (const auto &patch : f.patches) {
+      bool inside = true;
+      for (int a = 0; a < ntan; a++)
+        if (t[a] < patch.lo[a] || t[a] >= patch.hi[a]) inside = false;
+      if (inside) return patch.density > 0.0 ? patch.density : gas.rho;
+    }
+    return f.density > 0.0 ? f.density : gas.rho;
+  }
+
+  // Face densities: the mean of the two cells (a wall or outlet face: the inner cell, through
+  // the mirrored ghost), the density of the entering gas on inlet faces.
+  void GasSolver::face_density(const std::vector<double> &cell,
+                               std::array<std::vector<double>, 3> &face)
+  {
+    const Block &b = block;
+    for (int d = 0; d < b.dim; d++) {
+      const int sd = b.stride[d];
+      for (std::size_t c = static_cast<std::size_t>(sd); c < b.size; c++)
+        face[d][c] = 0.5 * (cell[c - sd] + cell[c]);
+      if (b.periodic[d]) continue;
+      for (int side = 0; side < 2; side++) {
+        if ((side == 0 && !b.at_low(d)) || (side == 1 && !b.at_high(d))) continue;
+        if (bc[face_id(d, side)].type != Bc::inlet) continue;
+        int lo[3], hi[3];
+        for (int e = 0; e < 3; e++) {
+          lo[e] = -b.g[e];
+          hi[e] = b.n[e] + b.g[e];
+        }
+        lo[d] = side == 0 ? 0 : b.n[d];
+        hi[d] = lo[d] + 1;
+        const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
+        for (int k = lo[2]; k < hi[2]; k++)
+          for (int j = lo[1]; j < hi[1]; j++)
+            for (int i = lo[0]; i < hi[0]; i++) {
+              const int it[3] = {i, j, k};
+              const double tan[2] = {b.origin[t0] + (b.lo[t0] + it[t0] + 0.5) * b.h[t0],
+                                     b.origin[t1] + (b.lo[t1] + it[t1] + 0.5) * b.h[t1]};
+              face[d][b.idx(i, j, k)] = inlet_density(d, side, tan);
+            }
+      }
+    }
+  }
+
+  void GasSolver::update_density()
+  {
+    ex.fill_halo(block, rho.data());
+    fill_bc(rho, Kind::scalar, -1);
+    face_density(rho, rho_face);
   }
 
   // Ghost values beyond the non-periodic global edges, over the full stored extent of the
@@ -195,6 +253,11 @@ namespace fvm {
   {
     double m = 0.0;
     const Block &b = block;
+    if (variable_density) {
+      for (std::size_t c = 0; c < b.size; c++)
+        if (owned_cells[c]) m += alpha[c] * rho[c];
+      return ex.sum(m * b.cell_volume());
+    }
     for (std::size_t c = 0; c < b.size; c++)
       if (owned_cells[c]) m += alpha[c];
     return ex.sum(m * gas.rho * b.cell_volume());
@@ -218,7 +281,7 @@ namespace fvm {
               int ijk[3] = {i, j, k};
               ijk[a] = side == 0 ? 0 : b.n[a];
               const std::size_t f = b.idx(ijk[0], ijk[1], ijk[2]);
-              double inward = gas.rho * alpha_face[a][f] * u[a][f] * area;
+              double inward = rho_face[a][f] * alpha_face[a][f] * u[a][f] * area;
               if (side == 1) inward = -inward;
               if (inward > 0)
                 io[0] += inward;
@@ -237,7 +300,7 @@ namespace fvm {
   double GasSolver::assemble_momentum(int d, double dt, double &ref)
   {
     const Block &b = block;
-    const double V = b.cell_volume(), rho = gas.rho, mu = gas.mu;
+    const double V = b.cell_volume(), mu = gas.mu;
     const int sd = b.stride[d];
     Stencil &m = mom[d];
     const std::vector<double> &ud = u[d];
@@ -261,16 +324,18 @@ namespace fvm {
         const double A = V / b.h[e];
         double F[2], Dc[2];
         if (e == d) {
-          F[1] = rho * alpha[c] * 0.5 * (ud[c] + ud[c + sd]) * A;
-          F[0] = rho * alpha[cw] * 0.5 * (ud[cw] + ud[c]) * A;
+          F[1] = rho[c] * alpha[c] * 0.5 * (ud[c] + ud[c + sd]) * A;
+          F[0] = rho[cw] * alpha[cw] * 0.5 * (ud[cw] + ud[c]) * A;
           Dc[1] = mu * alpha[c] * A / b.h[e];
           Dc[0] = mu * alpha[cw] * A / b.h[e];
         } else {
           const std::vector<double> &ue = u[e];
           const double ahi = 0.25 * (alpha[c] + alpha[cw] + alpha[c + se] + alpha[cw + se]);
           const double alo = 0.25 * (alpha[c] + alpha[cw] + alpha[c - se] + alpha[cw - se]);
-          F[1] = rho * ahi * 0.5 * (ue[c + se] + ue[cw + se]) * A;
-          F[0] = rho * alo * 0.5 * (ue[c] + ue[cw]) * A;
+          const std::vector<double> &re = rho_face[e];
+          const double rhi = 0.5 * (re[c + se] + re[cw + se]), rlo = 0.5 * (re[c] + re[cw]);
+          F[1] = rhi * ahi * 0.5 * (ue[c + se] + ue[cw + se]) * A;
+          F[0] = rlo * alo * 0.5 * (ue[c] + ue[cw]) * A;
           Dc[1] = mu * ahi * A / b.h[e];
           Dc[0] = mu * alo * A / b.h[e];
         }
@@ -310,11 +375,12 @@ namespace fvm {
           m.an[2 * e + s][c] = a;
         }
       }
-      const double a0 = rho * alpha_face[d][c] * V / dt;
+      const double a0 = rho_face[d][c] * alpha_face[d][c] * V / dt;
       const double ap = sum_an + std::max(a0 + net, 0.0) + drag_k[d][c] + diag_fold;
-      const double bsrc = rho * alpha_face_old[d][c] * V * u_old[d][c] / dt +
+      const double bsrc = rho_face_old[d][c] * alpha_face_old[d][c] * V * u_old[d][c] / dt +
           alpha_face[d][c] * (p[cw] - p[c]) * V / b.h[d] +
-          alpha_face[d][c] * rho * gas.gravity[d] * V + drag_s[d][c] + deferred + b_fixed;
+          alpha_face[d][c] * rho_face[d][c] * gas.gravity[d] * V + drag_s[d][c] + deferred +
+          b_fixed;
       double nbsum = 0.0, nbabs = 0.0;
       for (int e = 0; e < b.dim; e++) {
         const int se = b.stride[e];
@@ -627,20 +693,22 @@ namespace fvm {
   double GasSolver::pressure_correction(double dt, int &iterations)
   {
     const Block &b = block;
-    const double V = b.cell_volume(), rho = gas.rho;
+    const double V = b.cell_volume();
     for (int d = 0; d < b.dim; d++) ex.fill_halo(b, dcoef[d].data());
     double imb_sum = 0.0, ref = 0.0;
     for (std::size_t c = 0; c < b.size; c++) {
       if (!owned_cells[c]) continue;
-      double m = rho * V * (alpha[c] - alpha_old[c]) / dt;
+      // time derivative of the cell's gas mass alpha rho V
+      double m = variable_density ? V * (alpha[c] * rho[c] - alpha_old[c] * rho_old[c]) / dt
+                                  : gas.rho * V * (alpha[c] - alpha_old[c]) / dt;
       ref += std::fabs(m);
       double diag = 0.0;
       for (int e = 0; e < b.dim; e++) {
         const int se = b.stride[e];
         const double A = V / b.h[e];
         const std::size_t flo = c, fhi = c + se;
-        const double Fhi = rho * alpha_face[e][fhi] * u[e][fhi] * A;
-        const double Flo = rho * alpha_face[e][flo] * u[e][flo] * A;
+        const double Fhi = rho_face[e][fhi] * alpha_face[e][fhi] * u[e][fhi] * A;
+        const double Flo = rho_face[e][flo] * alpha_face[e][flo] * u[e][flo] * A;
         m += Fhi - Flo;
         ref += 0.5 * (std::fabs(Fhi) + std::fabs(Flo));
         for (int s = 0; s < 2; s++) {
@@ -658,7 +726,7 @@ namespace fvm {
           }
           const int gf = b.lo[e] + ijk_e + s;
           double a = 0.0;
-          if (face_active(e, gf)) a = rho * alpha_face[e][f] * A * dcoef[e][f];
+          if (face_active(e, gf)) a = rho_face[e][f] * alpha_face[e][f] * A * dcoef[e][f];
           const int gc = b.lo[e] + ijk_e + (s == 1 ? 1 : -1);
           if (!b.periodic[e] && (gc < 0 || gc >= b.nglobal[e])) {
             diag += 2.0 * a;    // outlet: p' = 0 on the boundary face (ghost = -p')
@@ -716,9 +784,15 @@ namespace fvm {
     rep.inventory_before = 0.0;
     {
       double m = 0.0;
-      for (std::size_t c = 0; c < b.size; c++)
-        if (owned_cells[c]) m += alpha_old[c];
-      rep.inventory_before = ex.sum(m * gas.rho * b.cell_volume());
+      if (variable_density) {
+        for (std::size_t c = 0; c < b.size; c++)
+          if (owned_cells[c]) m += alpha_old[c] * rho_old[c];
+        rep.inventory_before = ex.sum(m * b.cell_volume());
+      } else {
+        for (std::size_t c = 0; c < b.size; c++)
+          if (owned_cells[c]) m += alpha_old[c];
+        rep.inventory_before = ex.sum(m * gas.rho * b.cell_volume());
+      }
     }
     for (int it = 1; it <= settings.max_iterations; it++) {
       rep.iterations = it;
@@ -743,6 +817,10 @@ namespace fvm {
     rep.inventory_after = gas_mass();
     alpha_old = alpha;
     for (int d = 0; d < b.dim; d++) alpha_face_old[d] = alpha_face[d];
+    if (variable_density) {
+      rho_old = rho;
+      for (int d = 0; d < b.dim; d++) rho_face_old[d] = rho_face[d];
+    }
     return rep;
   }
 

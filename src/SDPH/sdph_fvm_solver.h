@@ -12,7 +12,12 @@
 //    the momentum and continuity residuals are below `tolerance`; the momentum systems are
 //    solved by Jacobi-preconditioned BiCGStab, the pressure correction by preconditioned CG;
 //  - particle coupling enters as a per-face implicit coefficient drag_k [kg/s] and an
-//    explicit source drag_s [N] (the drag beta V (v_s - v_g) split as drag_s - drag_k v_g).
+//    explicit source drag_s [N] (the drag beta V (v_s - v_g) split as drag_s - drag_k v_g);
+//  - density: constant (gas.rho), or a per-cell field rho set by the caller before each step
+//    (variable_density, the low-Mach ideal gas of sdph_fvm_energy.h): continuity
+//    d(alpha rho)/dt + div(alpha rho u) = 0 with the face density rho_face (mean of the two
+//    cells, the inlet density on inlet faces) in every mass flux, momentum with the cell and
+//    face densities, and the time derivative of alpha rho in the pressure correction.
 #pragma once
 
 #include "sdph_fvm_grid.h"
@@ -63,6 +68,19 @@ namespace fvm {
 
     // Halo exchange plus boundary-condition ghosts of every field.
     void update_ghosts();
+    // Variable density: after setting rho on the owned cells (and FaceBc / InletPatch
+    // density on the inlets), fill its ghosts and the face densities rho_face.
+    void update_density();
+    // Whether the domain has an outlet (else it is closed or periodic: the gas mass is fixed).
+    bool open() const { return has_outlet; }
+    // Density of the gas entering through the boundary face at the given tangential
+    // coordinates (variable density; gas.rho when the face or patch gives none).
+    double inlet_density(int axis, int side, const double tangential[2]) const;
+    // Gas mass flux [kg/s] along +d through face slot f of axis d.
+    double mass_flux(int d, std::size_t f) const
+    {
+      return rho_face[d][f] * alpha_face[d][f] * u[d][f] * (block.cell_volume() / block.h[d]);
+    }
     // Fill only the boundary faces and boundary ghosts of u (after changing inlet velocities).
     double gas_mass() const;    // global, kg (per metre of depth in 2-D)
     // Net mass flow rate into the domain through the boundary, kg/s, from the current fields.
@@ -84,6 +102,13 @@ namespace fvm {
 
     std::vector<double> alpha, alpha_old, p;
     std::array<std::vector<double>, 3> alpha_face, alpha_face_old, u, u_old, drag_k, drag_s;
+    // gas density: cells (with ghosts) and faces, of this step and of the previous one; all
+    // gas.rho unless variable_density (on return from step(), rho_old = rho)
+    bool variable_density = false;
+    std::vector<double> rho, rho_old;
+    std::array<std::vector<double>, 3> rho_face, rho_face_old;
+    // face densities from the cell field `cell` (inlet faces: inlet_density)
+    void face_density(const std::vector<double> &cell, std::array<std::vector<double>, 3> &face);
 
    private:
     struct Stencil {

@@ -109,3 +109,54 @@ TEST(FvmEnergy, ClosedBoxConductionConservesEnthalpy)
   EXPECT_NEAR(lo, 350.0, 1.0);
   EXPECT_NEAR(hi, 350.0, 1.0);
 }
+
+// Ideal gas (low-Mach): gas entering a column at 300 K is heated by a steady source in the
+// lower half.  Every step the gas mass balance holds (in - out = change of inventory
+// sum alpha rho V, to 1e-10 of the inventory); at steady state the outlet temperature is
+// T_in + Q / (m_dot c_p), the mass flux rho u is the same at inlet and outlet and the gas
+// leaves faster in the ratio of the temperatures, u_out / u_in = T_out / T_in.
+TEST(FvmEnergy, IdealGasColumnExpandsWithTemperature)
+{
+  const double p_ref = 101325.0, M = 0.0289647, cp = 1000.0, t_in = 300.0, U = 1.0, dt = 0.01;
+  Column c(20);
+  GasSolver s(c.b, c.bc, c.gas, c.set, c.ex);
+  std::array<ThermalBc, 6> tbc;
+  tbc[face_id(1, 0)].temp = t_in;
+  GasEnergy e(s, cp, 1e-6, t_in, tbc);
+  e.set_ideal_density(s, p_ref, M);
+  s.rho_old = s.rho;
+  for (int d = 0; d < 3; d++) s.rho_face_old[d] = s.rho_face[d];
+  e.rho_prev = s.rho;
+  const double rho_in = ideal_gas_density(p_ref, M, t_in);
+  EXPECT_NEAR(rho_in, 1.17660, 1e-5);
+  const double area = 3 * 0.05, mdot = rho_in * U * area, q = mdot * cp * 150.0;    // W
+  const double inventory0 = s.gas_mass();
+  double worst = 0.0;
+  for (int n = 0; n < 800; n++) {
+    e.set_ideal_density(s, p_ref, M);
+    const StepReport r = s.step(dt);
+    EXPECT_TRUE(r.converged);
+    const double imbalance =
+        ((r.mass_in - r.mass_out) - (r.inventory_after - r.inventory_before)) / r.inventory_after;
+    worst = std::max(worst, std::fabs(imbalance));
+    for (int j = 2; j < 8; j++)
+      for (int i = 0; i < 3; i++) e.pending[s.block.idx(i, j, 0)] = q * dt / 18.0;
+    e.step(dt);
+  }
+  const double t_out = e.T[s.block.idx(1, 19, 0)];
+  const double u_in = s.u[1][s.block.idx(1, 0, 0)], u_out = s.u[1][s.block.idx(1, 20, 0)];
+  const double flux_in = s.mass_flux(1, s.block.idx(1, 0, 0));
+  const double flux_out = s.mass_flux(1, s.block.idx(1, 20, 0));
+  std::printf("[ ideal gas column ] T_out %.4f K (expected %.4f), u_out/u_in %.6f, T_out/T_in "
+              "%.6f, mass flux out/in %.9f, inventory %.6f -> %.6f kg, worst mass imbalance "
+              "%.2e\n",
+              t_out, t_in + q / (mdot * cp), u_out / u_in, t_out / t_in, flux_out / flux_in,
+              inventory0, s.gas_mass(), worst);
+  EXPECT_NEAR(t_out, t_in + q / (mdot * cp), 1e-3);
+  EXPECT_NEAR(u_in, U, 1e-12);
+  EXPECT_NEAR(u_out / u_in, t_out / t_in, 1e-6);
+  EXPECT_NEAR(flux_out / flux_in, 1.0, 1e-8);
+  EXPECT_LT(worst, 1e-10);
+  // the heated upper part holds less gas than at 300 K
+  EXPECT_LT(s.gas_mass(), 0.8 * inventory0);
+}
