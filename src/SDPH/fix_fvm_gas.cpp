@@ -147,7 +147,8 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
     stored(nullptr), last_force_step(-1), natoms_at_force(-1), energy(false), cp_g(1006.43),
     k_g(0.0242), temp_g0(293.15), c_s_keyword(-1.0), heat_groupbit(0), heat_to_solids(0.0),
-    heat_boundary(0.0), last_substeps(0)
+    heat_boundary(0.0), last_substeps(0), ideal_gas(false), p_ref(0.0), molar_mass(0.0),
+    temp_custom(-1)
 {
   const std::string cmd = "fix fvm/gas";
   restart_global = 1;
@@ -213,6 +214,8 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     double *positive_target = nullptr;
     for (const auto &[name, target] : positive_values)
       if (kw == name) positive_target = target;
+    if (kw == "rho_g" && iarg + 1 < narg && strcmp(arg[iarg + 1], "ideal") == 0)
+      positive_target = nullptr;    // rho_g ideal p_ref M: energy_keyword()
     if (positive_target) {
       need(iarg, 1, kw.c_str());
       *positive_target = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -432,7 +435,39 @@ int FixFVMGas::maxsize_restart()
 
 int FixFVMGas::setmask()
 {
-  return POST_FORCE;
+  // DEM spheres with energy yes: this fix integrates their temperature d_temp
+  return POST_FORCE | (energy && mode == Mode::dem ? INITIAL_INTEGRATE : 0);
+}
+
+// DEM spheres (energy yes): predictor of the trapezoidal rule, T* = T + dt Q_prev / (m c_s),
+// as fix sdph does for temp; post_force adds dt/2 (Q - Q_prev) / (m c_s).
+void FixFVMGas::initial_integrate(int)
+{
+  if (!energy_eq || mode != Mode::dem) return;
+  double *temp = particle_temp();
+  const double *c_s_type = pair_c_s();
+  const double dt = update->dt;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit)
+      temp[i] += dt * stored[i][4] / (atom->rmass[i] * particle_c_s(i, c_s_type));
+}
+
+double *FixFVMGas::particle_temp() const
+{
+  if (mode == Mode::sdph) return dynamic_cast<AtomVecSDPH *>(atom->avec)->temp;
+  int flag = -1, cols = -1;
+  const int index = atom->find_custom("temp", flag, cols);
+  if (index < 0 || flag != 1 || cols != 0)
+    error->all(FLERR,
+               "fix fvm/gas: energy yes with atom_style sphere needs the per-atom temperature "
+               "d_temp (define fix ID all property/atom d_temp before fix fvm/gas, and set it)");
+  return atom->dvector[index];
+}
+
+double FixFVMGas::particle_diameter(int i) const
+{
+  if (mode == Mode::dem) return 2.0 * atom->radius[i];
+  return dynamic_cast<AtomVecSDPH *>(atom->avec)->dmean[i];
 }
 
 void FixFVMGas::create_grid()
@@ -570,6 +605,18 @@ void FixFVMGas::update_inlets(bool constants_only)
 
 void FixFVMGas::setup(int)
 {
+  if (energy_eq && mode == Mode::dem) {
+    const double *temp = particle_temp();
+    bigint bad = 0, nbad = 0;
+    for (int i = 0; i < atom->nlocal; i++)
+      if ((atom->mask[i] & groupbit) && !(temp[i] > 0.0)) bad++;
+    MPI_Allreduce(&bad, &nbad, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    if (nbad)
+      error->all(FLERR,
+                 "fix fvm/gas: {} atoms of the group have d_temp <= 0 K: set the temperature of "
+                 "the spheres (set group ID d_temp T) before the run",
+                 nbad);
+  }
   // atoms added or deleted since (create_atoms, delete_atoms) have no stored force: recompute
   if (last_force_step == update->ntimestep && natoms_at_force == atom->natoms) {
     double **f = atom->f;
@@ -583,7 +630,8 @@ void FixFVMGas::setup(int)
         fsum[d] += stored[i][d];
       }
       if (avec) avec->dtheta[i] += stored[i][3];
-      if (energy_eq) avec->dtemp[i] += stored[i][4] / (atom->rmass[i] * particle_c_s(i, c_s_type));
+      if (energy_eq && avec)
+        avec->dtemp[i] += stored[i][4] / (atom->rmass[i] * particle_c_s(i, c_s_type));
     }
     MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
     return;
@@ -721,6 +769,7 @@ void FixFVMGas::couple(bool allow_solve)
     const double dmean = mode == Mode::sdph ? avec->dmean[i] : 2.0 * atom->radius[i];
     const double dvar = mode == Mode::sdph ? avec->dvar[i] : 0.0;
     if (dmean <= 0.0) error->one(FLERR, "fix fvm/gas: atom {} has dmean <= 0", atom->tag[i]);
+    if (ideal_gas) tr.rho_g = sdph::fvm::interpolate(b, pc.cell, s.rho);
     pc.beta = sdph::beta_group(as, dmean, dvar, std::sqrt(slip2), dim, tr);
     const double kfull = pc.beta * pc.vs / as;
     pc.k = kfull / (1.0 + kfull * dt / rmass[i]);
@@ -738,6 +787,7 @@ void FixFVMGas::couple(bool allow_solve)
   // gas update nor overshoot; G is unchanged where x << 1 (second order in x).
   std::vector<double> heat_now;
   const double *c_s_type = energy_eq ? pair_c_s() : nullptr;
+  double *temp = energy_eq ? particle_temp() : nullptr;
   if (energy_eq) {
     const double pr = sdph::prandtl_number(cp_g, mu_g, k_g);
     heat_now.resize(pcs.size());
@@ -752,8 +802,9 @@ void FixFVMGas::couple(bool allow_solve)
         const double dv = sdph::fvm::interpolate(b, pc.face[d], uref[d]) - v[i][d];
         slip2 += dv * dv;
       }
-      const double d = avec->dmean[i];
-      const double re = rho_g * d * std::sqrt(slip2) / mu_g;
+      const double d = particle_diameter(i);
+      const double rho_here = ideal_gas ? sdph::fvm::interpolate(b, pc.cell, s.rho) : rho_g;
+      const double re = rho_here * d * std::sqrt(slip2) / mu_g;
       const double nu = sdph::gunn_nusselt(ag, re, pr);
       // h_gs V_s / alpha_s = 6 k_g alpha_g Nu V_s / d^2 (no 1/alpha_s singularity)
       conductance[n] = 6.0 * k_g * ag * nu * pc.vs / (d * d);
@@ -765,7 +816,7 @@ void FixFVMGas::couple(bool allow_solve)
       for (int j = 0; j < b.n[1]; j++)
         for (int i = 0; i < b.n[0]; i++) {
           const std::size_t c = b.idx(i, j, k);
-          work_s[c] /= s.alpha[c] * rho_g * cp_g * vcell;    // exchange rate S [1/s]
+          work_s[c] /= s.alpha[c] * s.rho[c] * cp_g * vcell;    // exchange rate S [1/s]
         }
     exchange->fill_halo(b, work_s.data());
     // Q_i = sum_c w_ic G_i r_c (T_c - T_s,i): each cell c of the particle's stencil gives
@@ -785,7 +836,7 @@ void FixFVMGas::couple(bool allow_solve)
             const double x = dt * nevery * work_s[c];
             const double relax = x > 1e-6 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
             const double qc =
-                wjk * st.ax[0].w[m] * conductance[n] * relax * (energy_eq->T[c] - avec->temp[i]);
+                wjk * st.ax[0].w[m] * conductance[n] * relax * (energy_eq->T[c] - temp[i]);
             q += qc;
             if (allow_solve) pend[c] -= 0.5 * dt * qc;
           }
@@ -809,6 +860,11 @@ void FixFVMGas::couple(bool allow_solve)
   // 3. the gas step
   if (gas_step) {
     update_inlets();
+    if (energy_eq) {
+      update_inlet_temperatures(false);
+      // ideal gas: the density of the current T_g (one gas step behind the energy equation)
+      if (ideal_gas) energy_eq->set_ideal_density(s, p_ref, molar_mass);
+    }
     for (int d = 0; d < dim; d++) {
       std::fill(s.drag_k[d].begin(), s.drag_k[d].end(), 0.0);
       std::fill(s.drag_s[d].begin(), s.drag_s[d].end(), 0.0);
@@ -834,7 +890,6 @@ void FixFVMGas::couple(bool allow_solve)
     have_state = true;
     check_finite("after the gas step");
     if (energy_eq) {
-      update_inlet_temperatures(false);
       const sdph::fvm::EnergyReport er = energy_eq->step(dt * nevery);
       heat_boundary += er.boundary_heat;
       last_substeps = er.substeps;
@@ -918,10 +973,14 @@ void FixFVMGas::couple(bool allow_solve)
       stored[i][3] = -2.0 * pc.beta * avec->theta[i] / atom->rho[i];
       avec->dtheta[i] += stored[i][3];
     }
+    const double heat_prev = stored[i][4];
     stored[i][4] = 0.0;
     if (energy_eq) {
       stored[i][4] = heat_now[&pc - pcs.data()];
-      avec->dtemp[i] += stored[i][4] / (rmass[i] * particle_c_s(i, c_s_type));
+      if (avec)
+        avec->dtemp[i] += stored[i][4] / (rmass[i] * particle_c_s(i, c_s_type));
+      else if (allow_solve)    // DEM: corrector of the trapezoidal rule (initial_integrate)
+        temp[i] += 0.5 * dt * (stored[i][4] - heat_prev) / (rmass[i] * particle_c_s(i, c_s_type));
     }
   }
   last_force_step = step;
@@ -963,7 +1022,7 @@ void FixFVMGas::gas_momentum(double *mom) const
         for (int i = 0; i < b.n[0] + (d == 0 ? b.face_end(0) - b.n[0] : 0); i++)
           if (s.face_solved(d, i, j, k)) {
             const std::size_t c = b.idx(i, j, k);
-            m[d] += rho_g * s.alpha_face[d][c] * s.u[d][c] * b.cell_volume();
+            m[d] += s.rho_face[d][c] * s.alpha_face[d][c] * s.u[d][c] * b.cell_volume();
           }
   MPI_Allreduce(m, mom, 3, MPI_DOUBLE, MPI_SUM, world);
 }
@@ -1093,7 +1152,7 @@ struct FieldRef {
   std::vector<double> *f;
   int axis;    // -1: cell field, d: face field of axis d
 };
-std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s, sdph::fvm::GasEnergy *e)
+std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s, sdph::fvm::GasEnergy *e, bool ideal)
 {
   std::vector<FieldRef> r = {{&s.alpha_old, -1}, {&s.p, -1}};
   for (int d = 0; d < s.block.dim; d++) {
@@ -1105,6 +1164,10 @@ std::vector<FieldRef> restart_fields(sdph::fvm::GasSolver &s, sdph::fvm::GasEner
     r.push_back({&e->T, -1});
     r.push_back({&e->alpha_prev, -1});
     r.push_back({&e->pending, -1});
+  }
+  if (e && ideal) {
+    r.push_back({&s.rho_old, -1});
+    r.push_back({&e->rho_prev, -1});
   }
   return r;
 }
@@ -1118,7 +1181,7 @@ void FixFVMGas::write_restart(FILE *fp)
   const Block &b = s.block;
   const int G[3] = {b.nglobal[0] + 1, b.nglobal[1] + 1, b.dim == 3 ? b.nglobal[2] + 1 : 1};
   const std::size_t gsize = static_cast<std::size_t>(G[0]) * G[1] * G[2];
-  const auto fields = restart_fields(s, energy_eq.get());
+  const auto fields = restart_fields(s, energy_eq.get(), ideal_gas);
   std::vector<double> mine;
   for (std::size_t q = 0; q < fields.size(); q++) {
     const int ax = fields[q].axis;
@@ -1178,7 +1241,7 @@ void FixFVMGas::restart(char *buf)
   sdph::fvm::GasSolver &s = *solver;
   const Block &b = s.block;
   const double *list = reinterpret_cast<const double *>(buf);
-  const auto fields = restart_fields(s, energy_eq.get());
+  const auto fields = restart_fields(s, energy_eq.get(), ideal_gas);
   if (static_cast<int>(list[0]) != b.nglobal[0] || static_cast<int>(list[1]) != b.nglobal[1] ||
       static_cast<int>(list[2]) != b.nglobal[2] || static_cast<int>(list[3]) != b.dim ||
       static_cast<std::size_t>(list[8]) != fields.size())
@@ -1212,6 +1275,14 @@ void FixFVMGas::restart(char *buf)
   }
   s.alpha = s.alpha_old;
   for (int d = 0; d < b.dim; d++) s.alpha_face[d] = s.alpha_face_old[d];
+  if (energy_eq && ideal_gas) {
+    // between gas steps rho = rho_old (the density of the last step's flow)
+    exchange->fill_halo(b, energy_eq->rho_prev.data());
+    s.rho = s.rho_old;
+    s.update_density();
+    s.rho_old = s.rho;
+    for (int d = 0; d < b.dim; d++) s.rho_face_old[d] = s.rho_face[d];
+  }
   s.update_ghosts();
   for (int d = 0; d < b.dim; d++) exchange->fill_halo(b, s.u_old[d].data());
 }
@@ -1344,6 +1415,18 @@ int FixFVMGas::energy_keyword(int narg, char **arg, int iarg)
       error->all(FLERR, cmd + ": energy must be yes or no, not {}", v);
     return 2;
   }
+  if (kw == "rho_g") {    // rho_g ideal p_ref M (the constructor sends only this form here)
+    if (first_energy_keyword.empty()) first_energy_keyword = "rho_g ideal";
+    if (iarg + 3 >= narg)
+      error->all(FLERR, cmd + ": keyword rho_g ideal needs 2 values (p_ref molar_mass)");
+    p_ref = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+    molar_mass = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+    if (!(p_ref > 0.0)) error->all(FLERR, cmd + ": rho_g ideal: p_ref must be > 0");
+    if (!(molar_mass > 0.0))
+      error->all(FLERR, cmd + ": rho_g ideal: the molar mass must be > 0 (kg/mol)");
+    ideal_gas = true;
+    return 4;
+  }
   if (kw != "cp_g" && kw != "k_g" && kw != "temp_g" && kw != "c_s" && kw != "temp_bc" &&
       kw != "temp_patch" && kw != "heat_group")
     return 0;
@@ -1406,8 +1489,21 @@ void FixFVMGas::create_energy()
       error->all(FLERR, cmd + ": keyword {} needs energy yes", first_energy_keyword);
     return;
   }
-  if (mode != Mode::sdph)
-    error->all(FLERR, cmd + ": energy yes needs atom_style sdph (the particle temperature)");
+  if (mode == Mode::dem) {
+    particle_temp();    // d_temp of fix property/atom must exist
+    if (c_s_keyword <= 0.0)
+      error->all(FLERR, cmd + ": energy yes with atom_style sphere needs the keyword c_s");
+  }
+  if (ideal_gas) {
+    bool outlet = false;
+    for (int f = 0; f < 6; f++)
+      if (bc_type[f] == static_cast<int>(Bc::outlet)) outlet = true;
+    if (!outlet)
+      error->all(FLERR,
+                 cmd +
+                     ": rho_g ideal needs an outlet (the thermodynamic pressure p_ref is held "
+                     "constant; a closed box would need it to vary)");
+  }
   std::array<sdph::fvm::ThermalBc, 6> tbc;
   for (int f = 0; f < 6; f++) {
     const Bc type = static_cast<Bc>(bc_type[f]);
@@ -1434,6 +1530,12 @@ void FixFVMGas::create_energy()
                  patches.size());
   energy_eq = std::make_unique<sdph::fvm::GasEnergy>(*solver, cp_g, k_g, temp_g0, tbc);
   update_inlet_temperatures(true);
+  if (ideal_gas) {
+    energy_eq->set_ideal_density(*solver, p_ref, molar_mass);
+    solver->rho_old = solver->rho;
+    for (int d = 0; d < 3; d++) solver->rho_face_old[d] = solver->rho_face[d];
+    energy_eq->rho_prev = solver->rho;
+  }
   size_vector = kVectorSize + 6;
 }
 
@@ -1493,14 +1595,14 @@ double FixFVMGas::energy_vector(int n)
     }
     case 1:      // mean solids temperature, weighted by mass
     case 4: {    // solids enthalpy sum m c_s T
-      auto *avec = dynamic_cast<AtomVecSDPH *>(atom->avec);
+      const double *temp = particle_temp();
       const double *c_s_type = pair_c_s();
       double m[3] = {0, 0, 0};
       for (int i = 0; i < atom->nlocal; i++)
         if (atom->mask[i] & groupbit) {
-          m[0] += atom->rmass[i] * avec->temp[i];
+          m[0] += atom->rmass[i] * temp[i];
           m[1] += atom->rmass[i];
-          m[2] += atom->rmass[i] * particle_c_s(i, c_s_type) * avec->temp[i];
+          m[2] += atom->rmass[i] * particle_c_s(i, c_s_type) * temp[i];
         }
       double t[3];
       MPI_Allreduce(m, t, 3, MPI_DOUBLE, MPI_SUM, world);

@@ -37,6 +37,7 @@ class FixFVMGas : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void initial_integrate(int) override;
   void post_force(int) override;
   double compute_scalar() override;
   double compute_vector(int) override;
@@ -128,6 +129,14 @@ class FixFVMGas : public Fix {
   double heat_to_solids;    // J given to the particles of this rank (summed on output)
   double heat_boundary;     // J that entered the gas through the box faces (global)
   int last_substeps;
+  // rho_g ideal p_ref M: low-Mach ideal-gas density p_ref M / (R T_g) (needs energy yes)
+  bool ideal_gas;
+  double p_ref, molar_mass;
+  // DEM spheres (energy yes): the temperature is the custom per-atom d_temp of fix
+  // property/atom; this fix integrates it (trapezoidal, like fix sdph does temp)
+  int temp_custom;
+  double *particle_temp() const;
+  double particle_diameter(int i) const;
   int energy_keyword(int narg, char **arg, int iarg);
   void create_energy();
   void update_inlet_temperatures(bool constants_only);
@@ -148,6 +157,8 @@ class FixFVMGas : public Fix {
  public:
   // Read access to the gas solver (grid block and fields), for compute fvm/bubble.
   const sdph::fvm::GasSolver *gas_solver() const { return solver.get(); }
+  // The gas energy equation (energy yes; nullptr otherwise).
+  const sdph::fvm::GasEnergy *gas_energy() const { return energy_eq.get(); }
 };
 
 }    // namespace LAMMPS_NS

@@ -98,7 +98,8 @@ namespace fvm {
     // gas mass per volume of cell q at the fraction w of the step: alpha rho going linearly
     // from the previous step's to the solver's (the cell mass of the solver's continuity)
     auto mass = [&](std::size_t q, double w) {
-      if (!s.variable_density) return s.gas.rho * (alpha_prev[q] + w * (s.alpha[q] - alpha_prev[q]));
+      if (!s.variable_density)
+        return s.gas.rho * (alpha_prev[q] + w * (s.alpha[q] - alpha_prev[q]));
       const double m0 = alpha_prev[q] * rho_prev[q];
       return m0 + w * (s.alpha[q] * s.rho[q] - m0);
     };

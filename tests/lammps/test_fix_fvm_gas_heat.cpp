@@ -5,8 +5,12 @@
 #include "lammps_fixture.h"
 
 #include "fix.h"
+#include "fix_fvm_gas.h"
 #include "lammps.h"
 #include "modify.h"
+
+#include "sdph_fvm_energy.h"
+#include "sdph_fvm_solver.h"
 
 #include "sdph_heat.h"
 #include "sdph_schumann.h"
@@ -53,6 +57,15 @@ std::vector<double> vtk_temperature(const std::string &file)
 }
 
 const double kMuG = 1.7895e-5, kRhoG = 1.225;
+
+LAMMPS_NS::FixFVMGas *gas_fix(LAMMPS_NS::LAMMPS *lmp, const std::string &id)
+{
+  auto *f = dynamic_cast<LAMMPS_NS::FixFVMGas *>(lmp->modify->fix[lmp->modify->find_fix(id)]);
+  EXPECT_NE(f, nullptr);
+  return f;
+}
+
+constexpr int kMassIn = 1, kMassOut = 2, kImbalance = 3, kInventory = 7;
 
 }    // namespace
 
@@ -344,21 +357,6 @@ pair_coeff * *
       message("energy yes c_s 800 bc yhi wall temp_bc yhi v_none").find("needs an inlet face"),
       std::string::npos);
   EXPECT_EQ(message("energy yes c_s 800 temp_bc ylo 400"), "");
-  // DEM spheres carry no temperature
-  auto dem = make_lammps();
-  commands(dem.get(), R"(
-units si
-dimension 2
-atom_style sphere
-boundary p f p
-region box block 0 0.04 0 0.08 -0.001 0.001
-create_box 1 box
-create_atoms 1 single 0.02 0.04 0
-)");
-  EXPECT_NE(error_message([&] {
-              commands(dem.get(), "fix gas all fvm/gas cells 4 8 energy yes c_s 800");
-            }).find("fix fvm/gas: energy yes needs atom_style sdph"),
-            std::string::npos);
 }
 
 // A run split by write_restart / read_restart (between two gas steps, with heat waiting in
@@ -449,4 +447,382 @@ fix int all sdph move no
                        "heat_group nothere");
             }).find("fix fvm/gas: heat_group nothere does not exist"),
             std::string::npos);
+}
+
+// rho_g ideal (low-Mach ideal gas): air at 300 K flows through a fixed bed of parcels held at
+// 400 K (no fix integrates them) and leaves at the bed temperature.  At steady state the
+// mass flux alpha rho u is the same through every plane, and the gas leaves faster than it
+// came in by the ratio of the temperatures, u_out / u_in = T_out / T_in (within 1 %; with a
+// constant density the ratio would be 1).
+TEST(FixFvmGasHeat, IdealGasHeatedPackedBedExpandsTheGas)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+lattice sq 0.002 origin 0.5 0.5 0
+region box block 0 3 0 100 -0.5 0.5
+create_box 1 box
+region bed block 0 3 10 30 -0.5 0.5
+create_atoms 1 region bed
+set_sdph all dmean 1e-3 dvar 0 rho 1000 temp 400 mass $(1000*0.002^2)
+pair_style zero 0.004
+pair_coeff * *
+neighbor 0.001 bin
+timestep 1e-3
+fix gas all fvm/gas cells 3 50 rho_s 2500 tol 1e-10 bc ylo inlet 0.3 bc yhi outlet 0 energy yes c_s 800 temp_g 300 temp_bc ylo 300 rho_g ideal 101325 0.0289647
+run 1500
+)");
+  const auto *f = gas_fix(lmp.get(), "gas");
+  const sdph::fvm::GasSolver &s = *f->gas_solver();
+  const sdph::fvm::GasEnergy &e = *f->gas_energy();
+  const auto &b = s.block;
+  const int ny = b.n[1];
+  double t_out = 0, u_in = 0, u_out = 0, flux_in = 0, worst_flux = 0;
+  for (int i = 0; i < 3; i++) {
+    t_out += e.T[b.idx(i, ny - 1, 0)] / 3;
+    u_in += s.u[1][b.idx(i, 0, 0)] / 3;
+    u_out += s.u[1][b.idx(i, ny, 0)] / 3;
+    flux_in += s.mass_flux(1, b.idx(i, 0, 0));
+  }
+  for (int j = 1; j <= ny; j++) {
+    double flux = 0.0;
+    for (int i = 0; i < 3; i++) flux += s.mass_flux(1, b.idx(i, j, 0));
+    worst_flux = std::max(worst_flux, std::fabs(flux / flux_in - 1.0));
+  }
+  const double t_in = 300.0;
+  std::printf("[ ideal gas bed ] T_out %.4f K, u_in %.6f m/s, u_out %.6f m/s, u_out/u_in %.6f, "
+              "T_out/T_in %.6f, max |mass flux / inlet flux - 1| over the planes %.2e, rho_in "
+              "%.6f kg/m3\n",
+              t_out, u_in, u_out, u_out / u_in, t_out / t_in, worst_flux,
+              sdph::fvm::ideal_gas_density(101325, 0.0289647, t_in));
+  EXPECT_GT(t_out, 395.0) << "the bed must heat the gas";
+  EXPECT_NEAR(u_in, 0.3, 1e-9);
+  EXPECT_NEAR((u_out / u_in) / (t_out / t_in), 1.0, 0.01);
+  EXPECT_LT(worst_flux, 1e-6);
+  EXPECT_NEAR(flux_in, sdph::fvm::ideal_gas_density(101325, 0.0289647, t_in) * 0.3 * 0.006,
+              1e-9 * flux_in);
+}
+
+// rho_g ideal: hot gas (500 K) jets into a box of cold gas with moving hot parcels; the gas
+// inventory sum alpha rho V falls as the box heats up, and every step gas in - out equals
+// the change of inventory to 1e-8 (thermo output 4), and so does the sum over the run.
+TEST(FixFvmGasHeat, IdealGasMassBalancePerStep)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+region box block 0 0.1 0 0.2 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+region blob block 0.02 0.08 0.05 0.1 -0.001 0.001 units box
+create_atoms 1 region blob
+variable t atom 350+20*sin(3*id)
+set_sdph all dmean 285e-6 dvar 0 rho 1500 mass 0.1 temp v_t
+velocity all set 0.2 0.5 0
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+variable vin equal 0.5+20*step*dt
+fix gas all fvm/gas cells 10 20 rho_s 3060 bc ylo inlet 0.1 bc yhi outlet 0 patch ylo 0.04 0.06 v_vin energy yes c_s 800 temp_g 300 temp_bc ylo 300 temp_patch 1 500 rho_g ideal 101325 0.0289647
+fix int all sdph
+fix 2d all enforce2d
+run 0
+)");
+  const double m0 = fix_vector(lmp.get(), "gas", kInventory);
+  double worst = 0.0;
+  for (int k = 0; k < 20; k++) {
+    commands(lmp.get(), "run 10");
+    const double imbalance = fix_vector(lmp.get(), "gas", kImbalance);
+    worst = std::max(worst, std::fabs(imbalance));
+    EXPECT_LT(std::fabs(imbalance), 1e-8) << "step " << 10 * (k + 1);
+  }
+  // every step: run 1 at a time for the last 20 steps
+  for (int k = 0; k < 20; k++) {
+    commands(lmp.get(), "run 1");
+    const double imbalance = fix_vector(lmp.get(), "gas", kImbalance);
+    worst = std::max(worst, std::fabs(imbalance));
+    EXPECT_LT(std::fabs(imbalance), 1e-8) << "step " << 200 + k + 1;
+  }
+  const double m1 = fix_vector(lmp.get(), "gas", kInventory);
+  const double net = fix_vector(lmp.get(), "gas", kMassIn) - fix_vector(lmp.get(), "gas", kMassOut);
+  std::printf("[ ideal gas balance ] inventory %.10e -> %.10e kg (%.3f %%), in - out %.10e kg, "
+              "mismatch %.2e of the inventory, worst step imbalance %.2e, gas %.2f K\n",
+              m0, m1, 100 * (m1 - m0) / m0, net, (m1 - m0 - net) / m1, worst,
+              fix_vector(lmp.get(), "gas", kGasT));
+  EXPECT_NEAR(m1 - m0, net, 1e-8 * m1);
+  EXPECT_LT(m1, m0 * 0.99) << "the heated gas must be lighter";
+}
+
+// rho_g ideal: a run split by write_restart / read_restart continues like the unbroken run.
+TEST(FixFvmGasHeat, IdealGasRestartSplitRunMatchesUnbrokenRun)
+{
+  const std::string scene = R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+region box block 0 0.1 0 0.15 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+region blob block 0.02 0.08 0.02 0.07 -0.001 0.001 units box
+create_atoms 1 region blob
+variable vx atom 0.1*sin(5*id)
+variable t atom 300+10*sin(3*id)
+set_sdph all dmean 1e-3 dvar 0 rho 1500 mass 0.08 theta 1e-4 temp v_t
+velocity all set v_vx 0.1 0
+)";
+  const std::string run = R"(
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+variable tjet equal 320+180*(step>20)
+fix gas all fvm/gas cells 10 15 every 2 rho_s 3060 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.04 0.06 1.5 energy yes c_s 800 temp_g 300 temp_bc ylo 320 temp_patch 1 v_tjet rho_g ideal 101325 0.0289647
+fix int all sdph
+fix 2d all enforce2d
+)";
+  const std::string dir = scratch_dir("fvm_ideal_restart");
+  auto whole = make_lammps();
+  commands(whole.get(), scene + run + "run 61");
+  auto first = make_lammps();
+  commands(first.get(), scene + run + "run 31\nwrite_restart " + dir + "/ideal.restart");
+  auto second = make_lammps();
+  commands(second.get(), "read_restart " + dir + "/ideal.restart\n" + run + "run 30");
+  const auto a = gather_atoms(whole.get(), {"temp", "x", "vx", "vy"});
+  const auto b = gather_atoms(second.get(), {"temp", "x", "vx", "vy"});
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto &[id, f] : a)
+    for (size_t k = 0; k < f.size(); k++)
+      EXPECT_NEAR(b.at(id)[k], f[k], 1e-12 * std::max(std::fabs(f[k]), 1e-3))
+          << "atom " << id << " field " << k;
+  for (int i : {kMassIn, kMassOut, kInventory, kGasT, kSolidsT, kHeatToSolids, kGasH, kSolidsH,
+                kBoundaryHeat}) {
+    const double va = fix_vector(whole.get(), "gas", i), vb = fix_vector(second.get(), "gas", i);
+    EXPECT_NEAR(vb, va, 1e-11 * std::max(std::fabs(va), 1e-3)) << "vector " << i;
+  }
+  EXPECT_GT(fix_vector(whole.get(), "gas", kGasT), 300.01);
+  // the density follows the temperature: the hot jet region is lighter
+  const auto *e = gas_fix(whole.get(), "gas")->gas_energy();
+  const auto &s = *gas_fix(whole.get(), "gas")->gas_solver();
+  double worst = 0.0;
+  for (int j = 0; j < 15; j++)
+    for (int i = 0; i < 10; i++) {
+      const std::size_t c = s.block.idx(i, j, 0);
+      worst = std::max(worst, std::fabs(s.rho[c] * e->T[c] / (1.225 * 288.15) - 1.0));
+    }
+  EXPECT_LT(worst, 0.05) << "rho T = p_ref M / R (one gas step behind T)";
+}
+
+// rho_g ideal: bad input names the command and keyword.
+TEST(FixFvmGasHeat, IdealGasBadInputIsRejected)
+{
+  const std::string scene = R"(
+units si
+dimension 2
+atom_style sdph
+boundary p f p
+region box block 0 0.04 0 0.08 -0.001 0.001
+create_box 1 box
+create_atoms 1 single 0.02 0.04 0
+set_sdph all dmean 1e-3 dvar 0 rho 1 temp 300 mass 2.5e-6
+pair_style zero 0.01
+pair_coeff * *
+)";
+  auto message = [&](const std::string &args) {
+    auto lmp = make_lammps();
+    commands(lmp.get(), scene);
+    return error_message([&] {
+      commands(lmp.get(), "fix gas all fvm/gas cells 4 8 rho_s 2500 " + args + "\nrun 0");
+    });
+  };
+  const std::string open = "bc ylo inlet 1.0 bc yhi outlet 0 ";
+  EXPECT_NE(message(open + "rho_g ideal 101325 0.029")
+                .find("fix fvm/gas: keyword rho_g ideal needs energy yes"),
+            std::string::npos);
+  EXPECT_NE(message(open + "energy yes c_s 800 rho_g ideal 0 0.029")
+                .find("fix fvm/gas: rho_g ideal: p_ref must be > 0"),
+            std::string::npos);
+  EXPECT_NE(message(open + "energy yes c_s 800 rho_g ideal 101325 -0.029")
+                .find("fix fvm/gas: rho_g ideal: the molar mass must be > 0"),
+            std::string::npos);
+  EXPECT_NE(message(open + "energy yes c_s 800 rho_g ideal 101325")
+                .find("fix fvm/gas: keyword rho_g ideal needs 2 values"),
+            std::string::npos);
+  EXPECT_NE(message("energy yes c_s 800 rho_g ideal 101325 0.029")
+                .find("fix fvm/gas: rho_g ideal needs an outlet"),
+            std::string::npos);
+  EXPECT_NE(message(open + "rho_g -1").find("fix fvm/gas: rho_g must be > 0"), std::string::npos);
+  EXPECT_EQ(message(open + "energy yes c_s 800 rho_g ideal 101325 0.029"), "");
+}
+
+namespace {
+// 3-D: a sphere of d = 0.2 mm, rho_s 2500, in 1 cm cells (alpha_s ~ 4e-6, and its exchange
+// conductance pi k_g Nu d ~ 1e-4 W/K is far below the heat capacity flow of the gas around it)
+const char *dem_sphere_scene = R"(
+units si
+dimension 3
+atom_style sphere
+atom_modify map array
+boundary p f p
+region box block 0 0.04 0 0.08 0 0.04
+create_box 1 box
+create_atoms 1 single 0.02 0.04 0.02
+set atom 1 diameter 2e-4
+set atom 1 density 2500
+pair_style zero 0.01
+pair_coeff * *
+timestep 1e-4
+)";
+}    // namespace
+
+// A DEM sphere (atom_style sphere, temperature d_temp of fix property/atom, integrated by
+// fix fvm/gas) held still in a uniform stream of hot gas heats as the lumped law with the
+// Gunn coefficient at alpha_g -> 1 (the SDPH test above with one grain of d = 2 r); the heat
+// the gas gave equals the sphere's enthalpy change; d_temp goes to dump custom.  The stream
+// is set up first with the sphere at the gas temperature (no exchange), then the sphere is
+// set to 300 K and the clock restarted (reset_timestep: the exchange is recomputed).
+TEST(FixFvmGasHeat, DemSphereHeatsAsLumpedLawWithGunnCoefficient)
+{
+  const double d = 2e-4, U = 1.0, c_s = 100.0, k_g = 0.0242, cp_g = 1006.43, tg = 400, t0 = 300;
+  const double vs = M_PI * d * d * d / 6.0, m = 2500 * vs;
+  auto lmp = make_lammps();
+  const std::string dir = scratch_dir("dem_lumped");
+  commands(lmp.get(), dem_sphere_scene);
+  commands(lmp.get(), R"(
+fix temp all property/atom d_temp
+set atom 1 d_temp 400
+fix gas all fvm/gas cells 4 8 4 bc ylo inlet 1.0 bc yhi outlet 0 coupling one energy yes c_s 100 temp_g 400 temp_bc ylo 400
+run 20
+set atom 1 d_temp 300
+reset_timestep 0
+run 0
+)");
+  const double s0 = fix_vector(lmp.get(), "gas", kSolidsH);
+  const double pr = sdph::prandtl_number(cp_g, kMuG, k_g);
+  const double re = kRhoG * d * U / kMuG;
+  const double nu = sdph::gunn_nusselt(1.0, re, pr);
+  const double tau = m * c_s / (6.0 * k_g * nu * vs / (d * d));
+  const int steps = static_cast<int>(std::lround(tau / 1e-4));
+  for (int k = 1; k <= 3; k++) {
+    commands(lmp.get(), "run " + std::to_string(steps));
+    const double ts = gather_atoms(lmp.get(), {"d_temp"}).at(1)[0];
+    const double t = k * steps * 1e-4;
+    const double expect = tg - (tg - t0) * std::exp(-t / tau);
+    std::printf("[ dem lumped ] t %.5f s (%.2f tau, tau %.5f s, Nu %.4f, Re %.2f): T_s %.4f K, "
+                "lumped law %.4f K, excess ratio %.5f\n",
+                t, t / tau, tau, nu, re, ts, expect, (tg - ts) / (tg - expect));
+    EXPECT_NEAR((tg - ts) / (tg - expect), 1.0, 0.01) << "at " << k << " tau";
+  }
+  const double ds = fix_vector(lmp.get(), "gas", kSolidsH) - s0;
+  const double q = fix_vector(lmp.get(), "gas", kHeatToSolids);
+  EXPECT_NEAR(ds, q, 1e-9 * std::fabs(q)) << "heat from the gas = the sphere's enthalpy change";
+  EXPECT_NEAR(ds, m * c_s * (gather_atoms(lmp.get(), {"d_temp"}).at(1)[0] - t0), 1e-9 * ds);
+  // dump custom writes d_temp
+  commands(lmp.get(),
+           "write_dump all custom " + dir + "/t.dump id d_temp modify sort id format float %.12g");
+  std::ifstream in(dir + "/t.dump");
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::istringstream row(last);
+  long id = 0;
+  double tdump = 0;
+  row >> id >> tdump;
+  EXPECT_EQ(id, 1);
+  EXPECT_NEAR(tdump, gather_atoms(lmp.get(), {"d_temp"}).at(1)[0], 1e-8);
+  EXPECT_GT(tdump, 390.0);
+}
+
+// DEM spheres moving in a closed periodic box with gas colder than they are: gas + solids
+// enthalpy constant to 1e-10 relative (gas every 2nd step, checked between gas steps).
+TEST(FixFvmGasHeat, DemClosedBoxConservesTotalEnthalpy)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary p p p
+region box block 0 0.1 0 0.1 -0.001 0.001
+create_box 1 box
+lattice sq 0.02
+create_atoms 1 box
+fix temp all property/atom d_temp
+variable vx atom 0.3+0.2*sin(7*id)
+variable vy atom 0.1*cos(3*id)
+variable t atom 350+30*sin(5*id)
+set group all diameter 2e-3
+set group all mass 0.003
+set group all d_temp v_t
+velocity all set v_vx v_vy 0
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+fix gas all fvm/gas cells 10 10 every 2 tol 1e-8 energy yes c_s 800 temp_g 300
+fix int all nve
+fix 2d all enforce2d
+run 0
+)");
+  const double e0 = fix_vector(lmp.get(), "gas", kGasH) + fix_vector(lmp.get(), "gas", kSolidsH);
+  const double s0 = fix_vector(lmp.get(), "gas", kSolidsH);
+  const double g0 = fix_vector(lmp.get(), "gas", kGasT);
+  for (int k = 0; k < 4; k++) {
+    commands(lmp.get(), "run 51");
+    const double e = fix_vector(lmp.get(), "gas", kGasH) + fix_vector(lmp.get(), "gas", kSolidsH);
+    EXPECT_NEAR(e, e0, 1e-10 * e0) << "after " << 51 * (k + 1) << " steps";
+  }
+  const double e = fix_vector(lmp.get(), "gas", kGasH) + fix_vector(lmp.get(), "gas", kSolidsH);
+  const double ds = fix_vector(lmp.get(), "gas", kSolidsH) - s0;
+  const double q = fix_vector(lmp.get(), "gas", kHeatToSolids);
+  std::printf("[ enthalpy ] DEM periodic box: total %.10e J, drift %.3e (relative %.2e), heat to "
+              "solids %.6e J, solids enthalpy change %.6e J, gas %.3f K -> %.3f K\n",
+              e0, e - e0, (e - e0) / e0, q, ds, g0, fix_vector(lmp.get(), "gas", kGasT));
+  EXPECT_LT(q, -10.0) << "the hot spheres must heat the gas";
+  EXPECT_NEAR(ds, q, 1e-9 * std::fabs(q));
+  EXPECT_GT(fix_vector(lmp.get(), "gas", kGasT), g0 + 1.0);
+}
+
+// DEM spheres with energy yes: the temperature property and a heat capacity are required.
+TEST(FixFvmGasHeat, DemBadInputIsRejected)
+{
+  auto message = [&](const std::string &pre, const std::string &args) {
+    auto lmp = make_lammps();
+    commands(lmp.get(), dem_sphere_scene);
+    return error_message([&] {
+      commands(lmp.get(),
+               pre + "\nfix gas all fvm/gas cells 4 8 4 bc ylo inlet 1.0 bc yhi outlet 0 " + args +
+                   "\nrun 0");
+    });
+  };
+  EXPECT_NE(message("", "energy yes c_s 800")
+                .find("fix fvm/gas: energy yes with atom_style sphere needs the per-atom "
+                      "temperature d_temp"),
+            std::string::npos);
+  EXPECT_NE(message("fix p all property/atom i_temp", "energy yes c_s 800")
+                .find("needs the per-atom temperature d_temp"),
+            std::string::npos);
+  const std::string prop = "fix p all property/atom d_temp\nset atom 1 d_temp 300";
+  EXPECT_NE(message(prop, "energy yes c_s 0").find("fix fvm/gas: c_s must be > 0"),
+            std::string::npos);
+  EXPECT_NE(message(prop, "energy yes c_s -5").find("fix fvm/gas: c_s must be > 0"),
+            std::string::npos);
+  EXPECT_NE(message(prop, "energy yes")
+                .find("fix fvm/gas: energy yes with atom_style sphere needs the keyword c_s"),
+            std::string::npos);
+  EXPECT_NE(message("fix p all property/atom d_temp", "energy yes c_s 800")
+                .find("fix fvm/gas: 1 atoms of the group have d_temp <= 0 K"),
+            std::string::npos);
+  EXPECT_EQ(message(prop, "energy yes c_s 800"), "");
 }

@@ -49,7 +49,8 @@ double fix_vector(LAMMPS_NS::LAMMPS *lmp, int i)
   return lmp->modify->fix[lmp->modify->find_fix("gas")]->compute_vector(i);
 }
 
-void compare(const std::string &name, const std::string &procs)
+void compare(const std::string &name, const std::string &procs,
+             const std::string &script = run_script, double warm = 290.5)
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
   const std::string dir = scratch_dir("fvm_heat_ranks_" + name);
@@ -65,9 +66,9 @@ void compare(const std::string &name, const std::string &procs)
         "read_data " + data + "\n";
   };
   auto serial = make_lammps(MPI_COMM_SELF);
-  commands(serial.get(), read("") + run_script);
+  commands(serial.get(), read("") + script);
   auto parallel = make_lammps(MPI_COMM_WORLD);
-  commands(parallel.get(), read(procs) + run_script);
+  commands(parallel.get(), read(procs) + script);
 
   const auto one = gather_atoms(serial.get(), {"temp"});
   const auto two = gather_atoms(parallel.get(), {"temp"});
@@ -85,7 +86,21 @@ void compare(const std::string &name, const std::string &procs)
   EXPECT_NEAR(tg1, tg2, 1e-8);
   EXPECT_NEAR(q1, q2, 1e-8 * std::fabs(q1));
   EXPECT_NEAR(b1, b2, 1e-8 * std::fabs(b1));
-  EXPECT_GT(tg1, 290.5) << "hot inlet gas must warm the box";
+  EXPECT_GT(tg1, warm) << "hot inlet gas must warm the box";
+  // gas inventory and mass flows (the ideal-gas density follows T_g)
+  for (int i : {1, 2, 7}) {
+    const double a = fix_vector(serial.get(), i), b = fix_vector(parallel.get(), i);
+    EXPECT_NEAR(a, b, 1e-9 * std::fabs(a)) << "vector " << i;
+  }
+}
+
+// the run script with the ideal-gas density (rho_g ideal)
+std::string ideal_script()
+{
+  std::string s = run_script;
+  const std::string at = "every 2\n";
+  s.replace(s.find(at), at.size(), "every 2 rho_g ideal 101325 0.0289647\n");
+  return s;
 }
 
 }    // namespace
@@ -98,6 +113,16 @@ TEST(FixFvmGasHeatRanks, SplitAlongXMatchesOneRank)
 TEST(FixFvmGasHeatRanks, SplitAlongYMatchesOneRank)
 {
   compare("y", "processors 1 2 1\n");
+}
+
+TEST(FixFvmGasHeatRanks, IdealGasSplitAlongXMatchesOneRank)
+{
+  compare("ideal_x", "processors 2 1 1\n", ideal_script(), 290.4);
+}
+
+TEST(FixFvmGasHeatRanks, IdealGasSplitAlongYMatchesOneRank)
+{
+  compare("ideal_y", "processors 1 2 1\n", ideal_script(), 290.4);
 }
 
 // Total enthalpy of gas and solids on 2 ranks changes by exactly the heat carried through
@@ -119,4 +144,32 @@ TEST(FixFvmGasHeatRanks, EnthalpyBalanceOnTwoRanks)
                 h1 - h0, b1 - b0, (h1 - h0) - (b1 - b0), h0);
   EXPECT_NEAR(h1 - h0, b1 - b0, 1e-10 * h0);
   EXPECT_GT(std::fabs(b1 - b0), 1.0);
+}
+
+// The same balance with the ideal-gas density (rho_g ideal), and the gas mass balance.
+TEST(FixFvmGasHeatRanks, IdealGasEnthalpyAndMassBalanceOnTwoRanks)
+{
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp.get(), std::string("processors 1 2 1\n") + build_scene);
+  const std::string script = ideal_script();
+  commands(lmp.get(), std::string(script).replace(script.find("run 40"), 6, "run 0"));
+  const double h0 = fix_vector(lmp.get(), 20) + fix_vector(lmp.get(), 21);
+  const double b0 = fix_vector(lmp.get(), 22);
+  // the gas inventory (output 8) holds the balance on gas steps (the particles move between)
+  commands(lmp.get(), "run 2");
+  const double m0 = fix_vector(lmp.get(), 7);
+  const double net0 = fix_vector(lmp.get(), 1) - fix_vector(lmp.get(), 2);
+  commands(lmp.get(), "run 39");
+  const double h1 = fix_vector(lmp.get(), 20) + fix_vector(lmp.get(), 21);
+  const double b1 = fix_vector(lmp.get(), 22);
+  commands(lmp.get(), "run 1");
+  const double m1 = fix_vector(lmp.get(), 7);
+  const double net = fix_vector(lmp.get(), 1) - fix_vector(lmp.get(), 2) - net0;
+  if (world_rank() == 0)
+    std::printf("[ heat ranks ideal balance ] enthalpy change %.10e J, boundary heat %.10e J, "
+                "mismatch %.3e (total %.6e J); gas mass change %.10e kg, in - out %.10e kg\n",
+                h1 - h0, b1 - b0, (h1 - h0) - (b1 - b0), h0, m1 - m0, net);
+  EXPECT_NEAR(h1 - h0, b1 - b0, 1e-10 * h0);
+  EXPECT_NEAR(m1 - m0, net, 1e-8 * m1);
+  EXPECT_LT(std::fabs(fix_vector(lmp.get(), 3)), 1e-8);
 }
