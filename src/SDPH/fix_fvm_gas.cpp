@@ -147,8 +147,7 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
     stored(nullptr), last_force_step(-1), natoms_at_force(-1), energy(false), cp_g(1006.43),
     k_g(0.0242), temp_g0(293.15), c_s_keyword(-1.0), heat_groupbit(0), heat_to_solids(0.0),
-    heat_boundary(0.0), last_substeps(0), ideal_gas(false), p_ref(0.0), molar_mass(0.0),
-    temp_custom(-1)
+    heat_boundary(0.0), last_substeps(0), ideal_gas(false), p_ref(0.0), molar_mass(0.0)
 {
   const std::string cmd = "fix fvm/gas";
   restart_global = 1;
@@ -1245,7 +1244,9 @@ void FixFVMGas::restart(char *buf)
   if (static_cast<int>(list[0]) != b.nglobal[0] || static_cast<int>(list[1]) != b.nglobal[1] ||
       static_cast<int>(list[2]) != b.nglobal[2] || static_cast<int>(list[3]) != b.dim ||
       static_cast<std::size_t>(list[8]) != fields.size())
-    error->all(FLERR, "fix fvm/gas: restart file has a different grid");
+    error->all(FLERR,
+               "fix fvm/gas: restart file has a different grid (or other energy / rho_g ideal "
+               "settings)");
   have_state = list[4] != 0.0;
   last_gas_step = static_cast<bigint>(list[5]);
   mass_in_total = list[6];

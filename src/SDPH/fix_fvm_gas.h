@@ -134,7 +134,6 @@ class FixFVMGas : public Fix {
   double p_ref, molar_mass;
   // DEM spheres (energy yes): the temperature is the custom per-atom d_temp of fix
   // property/atom; this fix integrates it (trapezoidal, like fix sdph does temp)
-  int temp_custom;
   double *particle_temp() const;
   double particle_diameter(int i) const;
   int energy_keyword(int narg, char **arg, int iarg);

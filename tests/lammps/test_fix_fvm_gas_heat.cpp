@@ -826,3 +826,59 @@ TEST(FixFvmGasHeat, DemBadInputIsRejected)
             std::string::npos);
   EXPECT_EQ(message(prop, "energy yes c_s 800"), "");
 }
+
+// DEM spheres: a run split by write_restart / read_restart (fix property/atom d_temp and fix
+// fvm/gas re-specified) continues like the unbroken run: d_temp is in the restart file
+// through fix property/atom, the heat of the last step through fix fvm/gas.
+TEST(FixFvmGasHeat, DemRestartSplitRunMatchesUnbrokenRun)
+{
+  const std::string scene = R"(
+units si
+dimension 2
+atom_style sphere
+atom_modify map array
+boundary p f p
+region box block 0 0.1 0 0.15 -0.001 0.001
+create_box 1 box
+lattice sq 0.01
+region blob block 0.02 0.08 0.02 0.07 -0.001 0.001 units box
+create_atoms 1 region blob
+fix temp all property/atom d_temp
+variable vx atom 0.1*sin(5*id)
+variable t atom 330+10*sin(3*id)
+set group all diameter 1e-3
+set group all mass 0.002
+set group all d_temp v_t
+velocity all set v_vx 0.1 0
+)";
+  const std::string run = R"(
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+timestep 1e-4
+fix gas all fvm/gas cells 10 15 every 2 bc ylo inlet 0.3 bc yhi outlet 0 energy yes c_s 800 temp_g 300 temp_bc ylo 300 rho_g ideal 101325 0.0289647
+fix nve all nve
+fix 2d all enforce2d
+)";
+  const std::string dir = scratch_dir("fvm_dem_restart");
+  auto whole = make_lammps();
+  commands(whole.get(), scene + run + "run 61");
+  auto first = make_lammps();
+  commands(first.get(), scene + run + "run 31\nwrite_restart " + dir + "/dem.restart");
+  auto second = make_lammps();
+  commands(second.get(),
+           "read_restart " + dir + "/dem.restart\nfix temp all property/atom d_temp\n" + run +
+               "run 30");
+  const auto a = gather_atoms(whole.get(), {"d_temp", "x", "vx"});
+  const auto b = gather_atoms(second.get(), {"d_temp", "x", "vx"});
+  ASSERT_EQ(a.size(), b.size());
+  for (const auto &[id, f] : a)
+    for (size_t k = 0; k < f.size(); k++)
+      EXPECT_NEAR(b.at(id)[k], f[k], 1e-12 * std::max(std::fabs(f[k]), 1e-3))
+          << "atom " << id << " field " << k;
+  for (int i : {kGasT, kSolidsT, kHeatToSolids, kGasH, kSolidsH}) {
+    const double va = fix_vector(whole.get(), "gas", i), vb = fix_vector(second.get(), "gas", i);
+    EXPECT_NEAR(vb, va, 1e-11 * std::max(std::fabs(va), 1e-3)) << "vector " << i;
+  }
+  EXPECT_LT(fix_vector(whole.get(), "gas", kHeatToSolids), -0.1) << "the spheres heat the gas";
+}
