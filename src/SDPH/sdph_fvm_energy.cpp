@@ -95,13 +95,14 @@ namespace fvm {
     const Block &b = s.block;
     const double V = b.cell_volume();
     EnergyReport rep;
-    // gas mass per volume of cell q at the fraction w of the step: alpha rho going linearly
-    // from the previous step's to the solver's (the cell mass of the solver's continuity)
-    auto mass = [&](std::size_t q, double w) {
+    // heat capacity [J/K] of the gas in cell q at the fraction w of the step: its mass alpha
+    // rho V goes linearly from the previous step's to the solver's (the cell mass of the
+    // solver's continuity); constant density: rho c_p V alpha with alpha going linearly
+    auto capacity = [&](std::size_t q, double w) {
       if (!s.variable_density)
-        return s.gas.rho * (alpha_prev[q] + w * (s.alpha[q] - alpha_prev[q]));
+        return s.gas.rho * cp * V * (alpha_prev[q] + w * (s.alpha[q] - alpha_prev[q]));
       const double m0 = alpha_prev[q] * rho_prev[q];
-      return m0 + w * (s.alpha[q] * s.rho[q] - m0);
+      return cp * V * (m0 + w * (s.alpha[q] * s.rho[q] - m0));
     };
 
     // Heat flux [W] along +d through face slot f of axis d (between cells f - s_d and f), at
@@ -180,7 +181,9 @@ namespace fvm {
       for (int j = 0; j < b.n[1]; j++)
         for (int i = 0; i < b.n[0]; i++) {
           const std::size_t q = b.idx(i, j, kk);
-          const double cap = cp * V * std::min(mass(q, 0.0), mass(q, 1.0));
+          const double cap = s.variable_density
+              ? std::min(capacity(q, 0.0), capacity(q, 1.0))
+              : s.gas.rho * cp * V * std::min(alpha_prev[q], s.alpha[q]);
           worst = std::max(worst, dt * outflow[q] / cap);
         }
     worst = s.ex.max(worst);
@@ -222,8 +225,8 @@ namespace fvm {
             const std::size_t q = b.idx(i, j, kk);
             const double share = pending[q] / nsub;
             if (m == 0) sums[1] += pending[q];
-            const double e = cp * V * mass(q, w0) * T[q] + h * flux_sum[q] + share;
-            T[q] = e / (cp * V * mass(q, w1));
+            const double e = capacity(q, w0) * T[q] + h * flux_sum[q] + share;
+            T[q] = e / capacity(q, w1);
           }
     }
     s.ex.sum(sums, 2);
