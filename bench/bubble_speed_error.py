@@ -26,6 +26,14 @@ def last_run(log):
     return float(wall), int(procs), int(steps), int(atoms), sections
 
 
+def lost_atoms(log):
+    """Atoms lost over the log (thermo_modify lost warn): first count minus last count."""
+    counts = [int(m) for m in re.findall(r"Loop time of [\d.eE+-]+ on \d+ procs for \d+ steps with (\d+) atoms", open(log).read())]
+    created = re.search(r"BUBBLE case \S+ res \S+ vinj \S+ umf \S+ atoms (\d+)", open(log).read())
+    first = int(created.group(1)) if created else counts[0]
+    return first - counts[-1]
+
+
 def series(path):
     data = np.loadtxt(path, comments="#", ndmin=2)
     return data[:, 0], data[:, 1]
@@ -39,9 +47,11 @@ for r in resolutions:
     mask = tf <= 0.25 + 1e-9
     err = np.max(np.abs(np.interp(tf[mask], t, d) - df[mask]))
     rows.append((r, atoms, wall, atoms * steps / wall, err))
+    lost = lost_atoms(os.path.join(out, "log.res%s.np1" % r))
     print("bubble scene res %s: %d atoms, %d steps on %d rank: wall %.1f s (%.1f%% CPU use), "
-          "%.3g particle-steps/s, max |D_e - D_e(res %s)| over t <= 0.25 s = %.4f m"
-          % (r, atoms, steps, procs, wall, sec["CPU use"][0], atoms * steps / wall, finest, err))
+          "%.3g particle-steps/s, max |D_e - D_e(res %s)| over t <= 0.25 s = %.4f m%s"
+          % (r, atoms, steps, procs, wall, sec["CPU use"][0], atoms * steps / wall, finest, err,
+             ", %d atoms left the box" % lost if lost else ""))
 for np_ in (1, 2):
     log = os.path.join(out, "log.res%s.np%d" % (ref, np_))
     wall, procs, steps, atoms, sec = last_run(log)

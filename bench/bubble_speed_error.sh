@@ -9,7 +9,8 @@
 # (bench/bubble_speed_error.png).
 #   bench/bubble_speed_error.sh [lmp] ; RES="2 1.25 1 0.5" REF=1 TEND=0.30 OUT=dir override;
 #   EXTRA adds -var options to the reference 1-rank run (e.g. EXTRA="-var dump 500 -var vtk
-#   500" for figures); REUSE=1 keeps the runs of OUT whose log is complete
+#   500" for figures); REUSE=1 keeps the runs of OUT whose log is complete.  Atoms that leave
+#   the box are counted (lost warn) and reported, not fatal.
 set -e
 here=$(cd "$(dirname "$0")/.." && pwd)
 lmp=${1:-$here/build/lmp}
@@ -27,11 +28,11 @@ for r in $RES; do
   extra=
   [ "$r" = "$REF" ] && extra=$EXTRA
   complete "log.res$r.np1" && continue
-  "$lmp" -in bed.in $extra -var pot "$here/potentials" -var res "$r" -var tend "$TEND" -var thermo 100 \
+  "$lmp" -in bed.in $extra -var pot "$here/potentials" -var res "$r" -var tend "$TEND" -var thermo 100 -var lost warn \
     -var series "bubble_res$r.txt" -log "log.res$r.np1" -screen none
 done
 complete "log.res$REF.np2" ||
   mpirun --allow-run-as-root --oversubscribe -np 2 "$lmp" -in bed.in -var pot "$here/potentials" \
-    -var res "$REF" -var tend "$TEND" -var thermo 100 -var series "bubble_res$REF.np2.txt" \
+    -var res "$REF" -var tend "$TEND" -var thermo 100 -var lost warn -var series "bubble_res$REF.np2.txt" \
     -log "log.res$REF.np2" -screen none
 /usr/bin/python3 "$here/bench/bubble_speed_error.py" "$OUT" "$finest" "$REF" $RES
