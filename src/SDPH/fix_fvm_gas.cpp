@@ -284,6 +284,11 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
       if (dp_hi <= dp_lo) error->all(FLERR, cmd + ": dp needs lo < hi");
       dp_set = true;
       iarg += 3;
+    } else if (kw == "floor") {
+      need(iarg, 1, "floor");
+      floor_height = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      floor_set = true;
+      iarg += 2;
     } else if (kw == "vtk") {
       need(iarg, 2, "vtk");
       vtk_every = utils::inumeric(FLERR, arg[iarg + 1], false, lmp);
@@ -496,6 +501,17 @@ void FixFVMGas::create_grid()
       b.lo[d] = 0;
       b.n[d] = 1;
     }
+  }
+  if (floor_set) {
+    const int a = b.dim - 1;
+    const double layer = (floor_height - b.origin[a]) / b.h[a];
+    floor_layer = static_cast<int>(std::lround(layer));
+    if (b.periodic[a] || std::fabs(layer - floor_layer) > 1e-6 || floor_layer < 1 ||
+        floor_layer >= b.nglobal[a])
+      error->all(FLERR,
+                 "fix fvm/gas: floor {} must be a grid plane strictly inside the box along {} "
+                 "(not periodic)",
+                 floor_height, b.dim == 2 ? "y" : "z");
   }
   int bad = 0;
   for (int d = 0; d < b.dim; d++)
@@ -714,7 +730,7 @@ void FixFVMGas::couple(bool allow_solve)
     if (!(mask[i] & groupbit)) continue;
     ParticleCoupling &pc = pcs.emplace_back();    // filled in place: it is large
     pc.i = i;
-    if (!sdph::fvm::make_stencils(s, x[i], kernel, pc.cell, pc.face))
+    if (!sdph::fvm::make_stencils(s, x[i], kernel, pc.cell, pc.face, floor_layer))
       error->one(FLERR,
                  "fix fvm/gas: atom {} at ({} {} {}) lies outside the grid cells its rank "
                  "stores",

@@ -67,6 +67,9 @@ class FixFVMGas : public Fix {
   double rho_s_keyword;
   double dp_lo, dp_hi;
   bool dp_set;
+  double floor_height = 0.0;    // keyword floor: no solids deposit below this grid plane
+  bool floor_set = false;
+  int floor_layer = 0;    // its global index along the vertical axis (0: no floor)
   int vtk_every;
   std::string vtk_prefix;
   std::vector<std::pair<double, std::string>> vtk_series;

@@ -1,5 +1,6 @@
 #include "sdph_fvm_coupling.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sdph {
@@ -16,7 +17,7 @@ namespace fvm {
   }    // namespace
 
   bool axis_weights(const GasSolver &s, int a, int face_axis, double x, double kernel,
-                    AxisWeights &out)
+                    AxisWeights &out, int lowest)
   {
     const Block &b = s.block;
     out.count = 0;
@@ -35,11 +36,13 @@ namespace fvm {
     const int g1 = static_cast<int>(std::floor(xi + 2.0 * kernel + 1e-12));
     if (g1 - g0 + 1 > 6) return false;
     const int N = b.nglobal[a];
+    const int low = std::max(lowest, 0);    // first cell layer that takes solids
     auto exists = [&](int gi) {
-      return faces ? s.face_active(a, gi) : (b.periodic[a] || (gi >= 0 && gi < N));
+      if (faces) return s.face_active(a, gi) && (low == 0 || gi > low);
+      return b.periodic[a] || (gi >= low && gi < N);
     };
     // away from the global edges every node exists (the common case: no per-node tests)
-    const bool interior = b.periodic[a] || (faces ? (g0 > 0 && g1 < N) : (g0 >= 0 && g1 < N));
+    const bool interior = b.periodic[a] || (faces ? (g0 > low && g1 < N) : (g0 >= low && g1 < N));
     if (interior && kernel == 1.0) {
       // the four cubic B-spline weights in closed form (they sum to one): no branches
       const double fl = std::floor(xi), t = xi - fl, u = 1.0 - t;
@@ -92,23 +95,28 @@ namespace fvm {
     return true;
   }
 
-  bool make_stencil(const GasSolver &s, int grid, const double x[3], double kernel, Stencil3 &st)
+  bool make_stencil(const GasSolver &s, int grid, const double x[3], double kernel, Stencil3 &st,
+                    int floor_layer)
   {
+    const int up = s.block.dim - 1;
     for (int a = 0; a < 3; a++)
-      if (!axis_weights(s, a, grid, x[a], kernel, st.ax[a])) return false;
+      if (!axis_weights(s, a, grid, x[a], kernel, st.ax[a], a == up ? floor_layer : 0))
+        return false;
     return true;
   }
 
   bool make_stencils(const GasSolver &s, const double x[3], double kernel, Stencil3 &cell,
-                     Stencil3 face[3])
+                     Stencil3 face[3], int floor_layer)
   {
-    const int dim = s.block.dim;
+    const int dim = s.block.dim, up = dim - 1;
     for (int a = 0; a < 3; a++)
-      if (!axis_weights(s, a, -1, x[a], kernel, cell.ax[a])) return false;
+      if (!axis_weights(s, a, -1, x[a], kernel, cell.ax[a], a == up ? floor_layer : 0))
+        return false;
     // along the other axes a face grid has the nodes and weights of the cell centres
     for (int d = 0; d < dim; d++) {
       face[d] = cell;
-      if (!axis_weights(s, d, d, x[d], kernel, face[d].ax[d])) return false;
+      if (!axis_weights(s, d, d, x[d], kernel, face[d].ax[d], d == up ? floor_layer : 0))
+        return false;
     }
     return true;
   }

@@ -108,3 +108,48 @@ TEST(FvmCoupling, OutsideTheBlockIsRefused)
   Stencil3 st;
   EXPECT_FALSE(make_stencil(s, -1, far, 1.0, st));
 }
+
+// A floor (fix fvm/gas keyword floor) at grid plane L of the vertical axis: no node below it
+// takes weight, and a particle above it gets exactly the weights it would get in a grid whose
+// inlet face is that plane (the same column shifted down by L cells), for cells and faces of
+// both axes, so the solids of the bottom rows stay in the cells above the floor.
+TEST(FvmCoupling, FloorActsLikeAnInletFace)
+{
+  const int L = 3;
+  Column full, cut;
+  cut.b.nglobal[1] = cut.b.n[1] = full.b.nglobal[1] - L;
+  GasSolver s(full.b, full.bc, full.gas, full.set, full.ex);
+  GasSolver t(cut.b, cut.bc, cut.gas, cut.set, cut.ex);
+  const double y0 = L * full.b.h[1];
+  for (double kernel : {0.5, 1.0})
+    for (int grid = -1; grid < 2; grid++)
+      for (double y : {0.0, 0.003, 0.011, 0.02, 0.037, 0.05}) {
+        const double p[3] = {0.023, y0 + y, 0.0}, q[3] = {0.023, y, 0.0};
+        Stencil3 a, b;
+        ASSERT_TRUE(make_stencil(s, grid, p, kernel, a, L));
+        ASSERT_TRUE(make_stencil(t, grid, q, kernel, b));
+        for (int ax = 0; ax < 2; ax++) {
+          const int shift = ax == 1 ? L : 0;
+          ASSERT_EQ(a.ax[ax].count, b.ax[ax].count) << "grid " << grid << " y " << y;
+          EXPECT_EQ(a.ax[ax].first, b.ax[ax].first + shift) << "grid " << grid << " y " << y;
+          for (int k = 0; k < a.ax[ax].count; k++)
+            EXPECT_NEAR(a.ax[ax].w[k], b.ax[ax].w[k], 1e-14) << "grid " << grid << " y " << y;
+        }
+        // the batch version used by fix fvm/gas gives the same
+        Stencil3 cell, face[3];
+        ASSERT_TRUE(make_stencils(s, p, kernel, cell, face, L));
+        const Stencil3 &all = grid < 0 ? cell : face[grid];
+        for (int ax = 0; ax < 2; ax++) {
+          ASSERT_EQ(all.ax[ax].count, a.ax[ax].count) << "grid " << grid << " y " << y;
+          EXPECT_EQ(all.ax[ax].first, a.ax[ax].first) << "grid " << grid << " y " << y;
+          for (int k = 0; k < a.ax[ax].count; k++)
+            EXPECT_EQ(all.ax[ax].w[k], a.ax[ax].w[k]) << "grid " << grid << " y " << y;
+        }
+        // and without the floor the bottom rows do spread below the plane
+        Stencil3 c;
+        ASSERT_TRUE(make_stencil(s, -1, p, kernel, c));
+        if (y < 2.0 * kernel * full.b.h[1] - 0.5 * full.b.h[1]) {
+          EXPECT_LT(c.ax[1].first, L) << "y " << y;
+        }
+      }
+}
