@@ -357,6 +357,10 @@ create_atoms 1 single 0.05 0.05 0
       "fix fvm/gas: bc on xlo: the box is periodic along this axis");
   has(error_of(box + "fix gas all fvm/gas cells 10 20 kernel 3"),
       "fix fvm/gas: kernel must be in [0.5,1]");
+  has(error_of(box + "fix gas all fvm/gas cells 10 20 floor 0.055"),
+      "fix fvm/gas: floor 0.055 must be a grid plane strictly inside the box along y");
+  has(error_of(box + "fix gas all fvm/gas cells 10 20 floor 0"),
+      "fix fvm/gas: floor 0 must be a grid plane strictly inside the box along y");
   has(error_of(box + "fix gas all fvm/gas cells 2 20"),
       "fix fvm/gas: every rank needs at least 3 cells");
   has(error_of(box + "fix gas all fvm/gas cells 10 20\nrun 0"),
