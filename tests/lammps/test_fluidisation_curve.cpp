@@ -187,7 +187,7 @@ timestep 5e-5
 // gas cells.  After 0.4 s of settling: U = 0.03, 0.06, 0.09 m/s (packed: 0.1 s to adjust,
 // 0.1 s averaged) and 0.12 m/s (the voidage near U_mf), then 0.20 and 0.25 m/s (fluidised:
 // 0.4 s and 0.3 s to expand, 0.4 s and 0.3 s averaged).  About 52000 steps.  Without
-// *floor* the floor carries 4-5 % of the fluidised bed and the plateau test fails.
+// *floor* the floor particles carry 2.9-3.5 % of the fluidised bed (plateau 0.965: fails).
 TEST(FluidisationCurve, CaseAErgunRisePlateauAndBreak)
 {
   Column column;
