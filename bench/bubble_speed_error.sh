@@ -23,7 +23,11 @@ cp "$here/examples/bubble-orifice/bed.in" "$OUT/bed.in"    # LAMMPS reads its in
 cd "$OUT"
 mkdir -p gas
 finest=$(for r in $RES; do echo "$r"; done | sort -g | head -1)
-complete() { [ "${REUSE:-0}" = 1 ] && [ "$(grep -c '^Loop time' "$1" 2>/dev/null)" -ge 2 ]; }
+complete() {
+  [ "${REUSE:-0}" = 1 ] || return 1
+  n=$(grep -c '^Loop time' "$1" 2>/dev/null) || n=0
+  [ "$n" -ge 2 ]
+}
 for r in $RES; do
   extra=
   [ "$r" = "$REF" ] && extra=$EXTRA
