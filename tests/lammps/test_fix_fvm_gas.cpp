@@ -268,22 +268,9 @@ fix 2d all enforce2d
 // A run split by write_restart / read_restart continues exactly like the unbroken run.
 TEST(FixFvmGas, RestartSplitRunMatchesUnbrokenRun)
 {
-  const std::string dir = scratch_dir("fvm_restart");
-  auto whole = make_lammps();
-  commands(whole.get(), std::string(restart_scene) + restart_run + "run 60");
-  auto first = make_lammps();
-  commands(first.get(),
-           std::string(restart_scene) + restart_run + "run 30\nwrite_restart " + dir +
-               "/gas.restart");
-  auto second = make_lammps();
-  commands(second.get(), "read_restart " + dir + "/gas.restart\n" + restart_run + "run 30");
-  const auto a = gather_atoms(whole.get(), {"x", "y", "vx", "vy", "theta"});
-  const auto b = gather_atoms(second.get(), {"x", "y", "vx", "vy", "theta"});
-  ASSERT_EQ(a.size(), b.size());
-  for (const auto &[id, f] : a)
-    for (size_t k = 0; k < f.size(); k++)
-      EXPECT_NEAR(b.at(id)[k], f[k], 1e-12 * std::max(std::fabs(f[k]), 1e-3))
-          << "atom " << id << " field " << k;
+  const auto [whole, second] = unbroken_and_restarted(restart_scene, restart_run, 60, 30,
+                                                      scratch_dir("fvm_restart") + "/gas.restart");
+  expect_same_atoms(whole.get(), second.get(), {"x", "y", "vx", "vy", "theta"}, 1e-12, 1e-3);
   for (int i : {0, 1, 2, 7, 9, 10}) {
     const double va = fix_vector(whole.get(), "gas", i), vb = fix_vector(second.get(), "gas", i);
     EXPECT_NEAR(vb, va, 1e-12 * std::max(std::fabs(va), 1e-12)) << "vector " << i;

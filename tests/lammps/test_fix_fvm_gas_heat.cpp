@@ -359,12 +359,10 @@ pair_coeff * *
   EXPECT_EQ(message("energy yes c_s 800 temp_bc ylo 400"), "");
 }
 
-// A run split by write_restart / read_restart (between two gas steps, with heat waiting in
-// the cells) continues exactly like the unbroken run: T_g, the waiting heat, the per-atom
-// exchange of the last step and the heat totals are in the restart file.
-TEST(FixFvmGasHeat, RestartSplitRunMatchesUnbrokenRun)
-{
-  const std::string scene = R"(
+namespace {
+// The scene of the restart tests: a moving blob of particles of varied temperature in a
+// column with an inlet, an orifice patch and an outlet.
+const char *blob_scene = R"(
 units si
 dimension 2
 atom_style sdph
@@ -380,6 +378,14 @@ variable t atom 300+10*sin(3*id)
 set_sdph all dmean 1e-3 dvar 0 rho 1500 mass 0.08 theta 1e-4 temp v_t
 velocity all set v_vx 0.1 0
 )";
+}    // namespace
+
+// A run split by write_restart / read_restart (between two gas steps, with heat waiting in
+// the cells) continues exactly like the unbroken run: T_g, the waiting heat, the per-atom
+// exchange of the last step and the heat totals are in the restart file.
+TEST(FixFvmGasHeat, RestartSplitRunMatchesUnbrokenRun)
+{
+  const std::string scene = blob_scene;
   const std::string run = R"(
 pair_style zero 0.01
 pair_coeff * *
@@ -390,19 +396,9 @@ fix gas all fvm/gas cells 10 15 every 2 rho_s 3060 bc ylo inlet 0.3 bc yhi outle
 fix int all sdph
 fix 2d all enforce2d
 )";
-  const std::string dir = scratch_dir("fvm_heat_restart");
-  auto whole = make_lammps();
-  commands(whole.get(), scene + run + "run 61");
-  auto first = make_lammps();
-  commands(first.get(), scene + run + "run 31\nwrite_restart " + dir + "/heat.restart");
-  auto second = make_lammps();
-  commands(second.get(), "read_restart " + dir + "/heat.restart\n" + run + "run 30");
-  const auto a = gather_atoms(whole.get(), {"temp", "x"});
-  const auto b = gather_atoms(second.get(), {"temp", "x"});
-  ASSERT_EQ(a.size(), b.size());
-  for (const auto &[id, f] : a)
-    for (size_t k = 0; k < f.size(); k++)
-      EXPECT_NEAR(b.at(id)[k], f[k], 1e-12 * std::fabs(f[k])) << "atom " << id << " field " << k;
+  const auto [whole, second] =
+      unbroken_and_restarted(scene, run, 61, 31, scratch_dir("fvm_heat_restart") + "/heat.restart");
+  expect_same_atoms(whole.get(), second.get(), {"temp", "x"}, 1e-12, 0.0);
   for (int i : {kGasT, kSolidsT, kHeatToSolids, kGasH, kSolidsH, kBoundaryHeat}) {
     const double va = fix_vector(whole.get(), "gas", i), vb = fix_vector(second.get(), "gas", i);
     EXPECT_NEAR(vb, va, 1e-11 * std::max(std::fabs(va), 1e-3)) << "vector " << i;
@@ -565,22 +561,7 @@ run 0
 // rho_g ideal: a run split by write_restart / read_restart continues like the unbroken run.
 TEST(FixFvmGasHeat, IdealGasRestartSplitRunMatchesUnbrokenRun)
 {
-  const std::string scene = R"(
-units si
-dimension 2
-atom_style sdph
-atom_modify map array
-boundary p f p
-region box block 0 0.1 0 0.15 -0.001 0.001
-create_box 1 box
-lattice sq 0.01
-region blob block 0.02 0.08 0.02 0.07 -0.001 0.001 units box
-create_atoms 1 region blob
-variable vx atom 0.1*sin(5*id)
-variable t atom 300+10*sin(3*id)
-set_sdph all dmean 1e-3 dvar 0 rho 1500 mass 0.08 theta 1e-4 temp v_t
-velocity all set v_vx 0.1 0
-)";
+  const std::string scene = blob_scene;
   const std::string run = R"(
 pair_style zero 0.01
 pair_coeff * *
@@ -591,20 +572,9 @@ fix gas all fvm/gas cells 10 15 every 2 rho_s 3060 bc ylo inlet 0.3 bc yhi outle
 fix int all sdph
 fix 2d all enforce2d
 )";
-  const std::string dir = scratch_dir("fvm_ideal_restart");
-  auto whole = make_lammps();
-  commands(whole.get(), scene + run + "run 61");
-  auto first = make_lammps();
-  commands(first.get(), scene + run + "run 31\nwrite_restart " + dir + "/ideal.restart");
-  auto second = make_lammps();
-  commands(second.get(), "read_restart " + dir + "/ideal.restart\n" + run + "run 30");
-  const auto a = gather_atoms(whole.get(), {"temp", "x", "vx", "vy"});
-  const auto b = gather_atoms(second.get(), {"temp", "x", "vx", "vy"});
-  ASSERT_EQ(a.size(), b.size());
-  for (const auto &[id, f] : a)
-    for (size_t k = 0; k < f.size(); k++)
-      EXPECT_NEAR(b.at(id)[k], f[k], 1e-12 * std::max(std::fabs(f[k]), 1e-3))
-          << "atom " << id << " field " << k;
+  const auto [whole, second] = unbroken_and_restarted(
+      scene, run, 61, 31, scratch_dir("fvm_ideal_restart") + "/ideal.restart");
+  expect_same_atoms(whole.get(), second.get(), {"temp", "x", "vx", "vy"}, 1e-12, 1e-3);
   for (int i : {kMassIn, kMassOut, kInventory, kGasT, kSolidsT, kHeatToSolids, kGasH, kSolidsH,
                 kBoundaryHeat}) {
     const double va = fix_vector(whole.get(), "gas", i), vb = fix_vector(second.get(), "gas", i);
@@ -860,22 +830,10 @@ fix gas all fvm/gas cells 10 15 every 2 bc ylo inlet 0.3 bc yhi outlet 0 energy 
 fix nve all nve
 fix 2d all enforce2d
 )";
-  const std::string dir = scratch_dir("fvm_dem_restart");
-  auto whole = make_lammps();
-  commands(whole.get(), scene + run + "run 61");
-  auto first = make_lammps();
-  commands(first.get(), scene + run + "run 31\nwrite_restart " + dir + "/dem.restart");
-  auto second = make_lammps();
-  commands(second.get(),
-           "read_restart " + dir + "/dem.restart\nfix temp all property/atom d_temp\n" + run +
-               "run 30");
-  const auto a = gather_atoms(whole.get(), {"d_temp", "x", "vx"});
-  const auto b = gather_atoms(second.get(), {"d_temp", "x", "vx"});
-  ASSERT_EQ(a.size(), b.size());
-  for (const auto &[id, f] : a)
-    for (size_t k = 0; k < f.size(); k++)
-      EXPECT_NEAR(b.at(id)[k], f[k], 1e-12 * std::max(std::fabs(f[k]), 1e-3))
-          << "atom " << id << " field " << k;
+  const auto [whole, second] =
+      unbroken_and_restarted(scene, run, 61, 31, scratch_dir("fvm_dem_restart") + "/dem.restart",
+                             "fix temp all property/atom d_temp\n");
+  expect_same_atoms(whole.get(), second.get(), {"d_temp", "x", "vx"}, 1e-12, 1e-3);
   for (int i : {kGasT, kSolidsT, kHeatToSolids, kGasH, kSolidsH}) {
     const double va = fix_vector(whole.get(), "gas", i), vb = fix_vector(second.get(), "gas", i);
     EXPECT_NEAR(vb, va, 1e-11 * std::max(std::fabs(va), 1e-3)) << "vector " << i;

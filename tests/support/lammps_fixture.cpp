@@ -7,6 +7,10 @@
 #include "lammps.h"
 #include "modify.h"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -123,6 +127,39 @@ int world_size()
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   return size;
+}
+
+std::pair<Lammps, Lammps> unbroken_and_restarted(const std::string &scene, const std::string &setup,
+                                                 int steps, int split,
+                                                 const std::string &restart_file,
+                                                 const std::string &after_read)
+{
+  auto whole = make_lammps();
+  commands(whole.get(), scene + setup + "run " + std::to_string(steps));
+  {
+    auto first = make_lammps();
+    commands(first.get(),
+             scene + setup + "run " + std::to_string(split) + "\nwrite_restart " + restart_file);
+  }
+  auto second = make_lammps();
+  commands(second.get(),
+           "read_restart " + restart_file + "\n" + after_read + setup + "run " +
+               std::to_string(steps - split));
+  return {std::move(whole), std::move(second)};
+}
+
+void expect_same_atoms(LAMMPS_NS::LAMMPS *a, LAMMPS_NS::LAMMPS *b,
+                       const std::vector<std::string> &properties, double rel, double floor)
+{
+  const auto va = gather_atoms(a, properties);
+  const auto vb = gather_atoms(b, properties);
+  ASSERT_EQ(va.size(), vb.size());
+  for (const auto &[id, f] : va) {
+    ASSERT_EQ(vb.count(id), 1u) << "atom " << id;
+    for (size_t k = 0; k < f.size(); k++)
+      EXPECT_NEAR(vb.at(id)[k], f[k], rel * std::max(std::fabs(f[k]), floor))
+          << "atom " << id << " " << properties[k];
+  }
 }
 
 }    // namespace sdph_test

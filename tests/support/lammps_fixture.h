@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -35,6 +36,20 @@ std::map<long, std::vector<double>> gather_atoms(LAMMPS_NS::LAMMPS *lmp,
 // Path of a file inside the SDPH source tree, and a fresh scratch directory for a test.
 std::string source_path(const std::string &relative);
 std::string scratch_dir(const std::string &test_name);
+
+// A run of `steps` steps of `scene + setup`, unbroken, and the same split after `split`
+// steps by write_restart into `restart_file` and continued by a new LAMMPS that reads it,
+// re-specifies `setup` (the fixes and settings a restart file does not keep) plus
+// `after_read`, and runs the rest.  Returns {unbroken, continued}.
+std::pair<Lammps, Lammps> unbroken_and_restarted(const std::string &scene, const std::string &setup,
+                                                 int steps, int split,
+                                                 const std::string &restart_file,
+                                                 const std::string &after_read = "");
+
+// Expects the named per-atom properties (as for gather_atoms) of `a` and `b` to agree atom by
+// atom within rel * max(|value of a|, floor); fails if the atom sets differ.
+void expect_same_atoms(LAMMPS_NS::LAMMPS *a, LAMMPS_NS::LAMMPS *b,
+                       const std::vector<std::string> &properties, double rel, double floor);
 
 // Rank and size of MPI_COMM_WORLD.
 int world_rank();
