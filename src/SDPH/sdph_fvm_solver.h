@@ -22,6 +22,7 @@
 
 #include "sdph_fvm_grid.h"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -141,9 +142,9 @@ namespace fvm {
     double pressure_correction(double dt, int &iterations, bool final_iteration_u);
 
     // Pressure-correction preconditioner: unsmoothed-aggregation multigrid on the block
-    // structure (2 cells per aggregate along each axis that every rank can halve, halved
-    // Galerkin coarse operators, red-black Gauss-Seidel smoothing), one symmetric V-cycle per
-    // CG iteration.
+    // structure (2 cells per aggregate along each axis that every rank can halve, 3 in the
+    // last one of an odd count, halved Galerkin coarse operators, red-black Gauss-Seidel
+    // smoothing), one symmetric V-cycle per CG iteration.
     struct Level {
       Block b;
       std::vector<char> mask;
@@ -151,6 +152,8 @@ namespace fvm {
       std::vector<double> z, r, t;
       std::vector<std::size_t> parent;    // finer level's storage index -> this level's
       bool coarsened[3] = {false, false, false};
+      // this level's cell along axis d of the finer level's cell i
+      int aggregate(int d, int i) const { return coarsened[d] ? std::min(i / 2, b.n[d] - 1) : i; }
     };
     std::vector<Level> mg;    // mg[0]: the pressure grid itself (coefficients copied from pc)
     void build_hierarchy();
