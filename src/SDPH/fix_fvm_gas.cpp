@@ -960,12 +960,7 @@ void FixFVMGas::couple(bool allow_solve)
         if ((side == 0 && !b.at_low(d)) || (side == 1 && !b.at_high(d))) continue;
         if (bc_type[2 * d + side] == static_cast<int>(Bc::outlet)) continue;
         int lo[3], hi[3];
-        for (int e = 0; e < 3; e++) {
-          lo[e] = -b.g[e];
-          hi[e] = b.n[e] + b.g[e];
-        }
-        lo[d] = side == 0 ? 0 : b.n[d];
-        hi[d] = lo[d] + 1;
+        b.boundary_face_layer(d, side, lo, hi);
         for (int k = lo[2]; k < hi[2]; k++)
           for (int j = lo[1]; j < hi[1]; j++)
             for (int i = lo[0]; i < hi[0]; i++) {

@@ -22,19 +22,12 @@ namespace fvm {
     conductance.assign(n, 0.0);
   }
 
-  double GasEnergy::inlet_temperature(int axis, int side, const double t[2]) const
+  double GasEnergy::inlet_temperature(int axis, int side, const int ijk[3]) const
   {
-    const FaceBc &f = s.bc[face_id(axis, side)];
     const ThermalBc &tb = bc[face_id(axis, side)];
-    const int ntan = s.block.dim - 1;
-    for (std::size_t p = 0; p < f.patches.size(); p++) {
-      bool inside = true;
-      for (int a = 0; a < ntan; a++)
-        if (t[a] < f.patches[p].lo[a] || t[a] >= f.patches[p].hi[a]) inside = false;
-      // the first patch that holds the point, as GasSolver::inlet_velocity
-      if (inside) return p < tb.patch_temp.size() ? tb.patch_temp[p] : tb.temp;
-    }
-    return tb.temp;
+    const int p = s.inlet_patch(axis, side, ijk);
+    return p >= 0 && static_cast<std::size_t>(p) < tb.patch_temp.size() ? tb.patch_temp[p]
+                                                                        : tb.temp;
   }
 
   void GasEnergy::set_ideal_density(GasSolver &solver, double p_ref, double molar_mass) const
@@ -135,10 +128,7 @@ namespace fvm {
       const bool inflow = low_edge ? F > 0 : F < 0;
       double flux = 0.0, draw = inflow ? 0.0 : std::fabs(cp * F);
       if (fb.type == Bc::inlet && inflow) {
-        const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
-        const double tan[2] = {b.origin[t0] + (b.lo[t0] + ijk[t0] + 0.5) * b.h[t0],
-                               b.origin[t1] + (b.lo[t1] + ijk[t1] + 0.5) * b.h[t1]};
-        flux = cp * F * inlet_temperature(d, side, tan);
+        flux = cp * F * inlet_temperature(d, side, ijk);
       } else {
         flux = cp * F * T[inside];    // outflow, or zero-gradient backflow at an outlet
         if (inflow) draw = 0.0;

@@ -77,8 +77,8 @@ namespace fvm {
     double local_enthalpy() const;
     // Owned sums of alpha V T and alpha V (for the mean gas temperature).
     void local_means(double &alpha_v_t, double &alpha_v) const;
-    // Inlet temperature of the boundary face at the given tangential coordinates.
-    double inlet_temperature(int axis, int side, const double tangential[2]) const;
+    // Inlet temperature of boundary face slot ijk (the patch of GasSolver::inlet_patch).
+    double inlet_temperature(int axis, int side, const int ijk[3]) const;
     // Ideal gas: set solver.rho (and the inlet densities, at the inlet temperatures) from T
     // at the thermodynamic pressure p_ref [Pa] and molar mass [kg/mol], and mark the
     // solver's density variable.  `solver` must be the solver this equation was made with.

@@ -76,6 +76,17 @@ namespace fvm {
     // Owned face slots along axis d: [0, n] when this block holds the global high boundary
     // face of a non-periodic axis, else [0, n).
     int face_end(int d) const { return n[d] + ((at_high(d) && !periodic[d]) ? 1 : 0); }
+    // Index ranges [lo, hi) of the boundary face slots of axis d on `side` (0: low, 1: high)
+    // over the whole stored extent (ghosts included) of the other axes.
+    void boundary_face_layer(int d, int side, int lo_out[3], int hi_out[3]) const
+    {
+      for (int e = 0; e < 3; e++) {
+        lo_out[e] = -g[e];
+        hi_out[e] = n[e] + g[e];
+      }
+      lo_out[d] = side == 0 ? 0 : n[d];
+      hi_out[d] = lo_out[d] + 1;
+    }
   };
 
   // Halo exchange and global reductions; serial in unit tests, MPI in fix fvm/gas.

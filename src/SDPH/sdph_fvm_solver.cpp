@@ -90,30 +90,37 @@ namespace fvm {
     return false;
   }
 
-  double GasSolver::inlet_velocity(int axis, int side, const double t[2]) const
+  int GasSolver::inlet_patch(int axis, int side, const int ijk[3]) const
   {
+    const Block &b = block;
     const FaceBc &f = bc[face_id(axis, side)];
-    const int ntan = block.dim - 1;
-    for (const auto &patch : f.patches) {
+    // tangential coordinates of the face centre: the other axes in increasing order
+    const int t0 = axis == 0 ? 1 : 0, t1 = axis == 2 ? 1 : 2;
+    const double t[2] = {b.origin[t0] + (b.lo[t0] + ijk[t0] + 0.5) * b.h[t0],
+                         b.origin[t1] + (b.lo[t1] + ijk[t1] + 0.5) * b.h[t1]};
+    const int ntan = b.dim - 1;
+    for (std::size_t p = 0; p < f.patches.size(); p++) {
       bool inside = true;
       for (int a = 0; a < ntan; a++)
-        if (t[a] < patch.lo[a] || t[a] >= patch.hi[a]) inside = false;
-      if (inside) return patch.velocity;
+        if (t[a] < f.patches[p].lo[a] || t[a] >= f.patches[p].hi[a]) inside = false;
+      if (inside) return static_cast<int>(p);
     }
-    return f.velocity;
+    return -1;
   }
 
-  double GasSolver::inlet_density(int axis, int side, const double t[2]) const
+  double GasSolver::inlet_velocity(int axis, int side, const int ijk[3]) const
   {
     const FaceBc &f = bc[face_id(axis, side)];
-    const int ntan = block.dim - 1;
-    for (const auto &patch : f.patches) {
-      bool inside = true;
-      for (int a = 0; a < ntan; a++)
-        if (t[a] < patch.lo[a] || t[a] >= patch.hi[a]) inside = false;
-      if (inside) return patch.density > 0.0 ? patch.density : gas.rho;
-    }
-    return f.density > 0.0 ? f.density : gas.rho;
+    const int p = inlet_patch(axis, side, ijk);
+    return p < 0 ? f.velocity : f.patches[p].velocity;
+  }
+
+  double GasSolver::inlet_density(int axis, int side, const int ijk[3]) const
+  {
+    const FaceBc &f = bc[face_id(axis, side)];
+    const int p = inlet_patch(axis, side, ijk);
+    const double rho_in = p < 0 ? f.density : f.patches[p].density;
+    return rho_in > 0.0 ? rho_in : gas.rho;
   }
 
   // Face densities: the mean of the two cells (a wall or outlet face: the inner cell, through
@@ -131,20 +138,12 @@ namespace fvm {
         if ((side == 0 && !b.at_low(d)) || (side == 1 && !b.at_high(d))) continue;
         if (bc[face_id(d, side)].type != Bc::inlet) continue;
         int lo[3], hi[3];
-        for (int e = 0; e < 3; e++) {
-          lo[e] = -b.g[e];
-          hi[e] = b.n[e] + b.g[e];
-        }
-        lo[d] = side == 0 ? 0 : b.n[d];
-        hi[d] = lo[d] + 1;
-        const int t0 = d == 0 ? 1 : 0, t1 = d == 2 ? 1 : 2;
+        b.boundary_face_layer(d, side, lo, hi);
         for (int k = lo[2]; k < hi[2]; k++)
           for (int j = lo[1]; j < hi[1]; j++)
             for (int i = lo[0]; i < hi[0]; i++) {
               const int it[3] = {i, j, k};
-              const double tan[2] = {b.origin[t0] + (b.lo[t0] + it[t0] + 0.5) * b.h[t0],
-                                     b.origin[t1] + (b.lo[t1] + it[t1] + 0.5) * b.h[t1]};
-              face[d][b.idx(i, j, k)] = inlet_density(d, side, tan);
+              face[d][b.idx(i, j, k)] = inlet_density(d, side, it);
             }
       }
     }
@@ -208,11 +207,8 @@ namespace fvm {
                 } else if (fb.type == Bc::wall) {
                   f[face] = 0.0;
                 } else if (fb.type == Bc::inlet) {
-                  const int t0 = a == 0 ? 1 : 0, t1 = a == 2 ? 1 : 2;
                   const int it[3] = {i, j, k};
-                  const double tan[2] = {b.origin[t0] + (b.lo[t0] + it[t0] + 0.5) * b.h[t0],
-                                         b.origin[t1] + (b.lo[t1] + it[t1] + 0.5) * b.h[t1]};
-                  const double v = inlet_velocity(a, side, tan);
+                  const double v = inlet_velocity(a, side, it);
                   f[face] = side == 0 ? v : -v;
                 }
                 for (int m = 1; m <= (side == 0 ? b.g[a] : b.g[a] - 1); m++) {

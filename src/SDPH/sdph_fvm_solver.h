@@ -75,9 +75,9 @@ namespace fvm {
     void update_density();
     // Whether the domain has an outlet (else it is closed or periodic: the gas mass is fixed).
     bool open() const { return has_outlet; }
-    // Density of the gas entering through the boundary face at the given tangential
-    // coordinates (variable density; gas.rho when the face or patch gives none).
-    double inlet_density(int axis, int side, const double tangential[2]) const;
+    // Density of the gas entering through boundary face slot ijk (local indices) of the
+    // given axis and side (variable density; gas.rho when the face or patch gives none).
+    double inlet_density(int axis, int side, const int ijk[3]) const;
     // Gas mass flux [kg/s] along +d through face slot f of axis d.
     double mass_flux(int d, std::size_t f) const
     {
@@ -87,8 +87,11 @@ namespace fvm {
     double gas_mass() const;    // global, kg (per metre of depth in 2-D)
     // Net mass flow rate into the domain through the boundary, kg/s, from the current fields.
     void boundary_flow(double &in, double &out) const;
-    // Inlet velocity (into the domain) of the boundary face at the given tangential coordinates.
-    double inlet_velocity(int axis, int side, const double tangential[2]) const;
+    // Inlet velocity (into the domain) of boundary face slot ijk.
+    double inlet_velocity(int axis, int side, const int ijk[3]) const;
+    // Index of the first inlet patch of the face that holds the centre of boundary face slot
+    // ijk (its tangential coordinates: the other axes in increasing order), or -1.
+    int inlet_patch(int axis, int side, const int ijk[3]) const;
     // Whether face slot (i,j,k) of axis d holds an unknown of this block (interior face,
     // periodic face, or outlet boundary face); wall and inlet faces are fixed.
     bool face_solved(int d, int i, int j, int k) const { return solved[d][block.idx(i, j, k)]; }
