@@ -662,6 +662,13 @@ void FixFVMGas::setup(int)
   couple(false);
 }
 
+// the positions of the stored forces: x changes only in initial_integrate, so those at the
+// end of a run are those of its last post_force (taken once per run, not every step)
+void FixFVMGas::post_run()
+{
+  position_signature(signature_at_force);
+}
+
 // sum over the group of a fixed linear form of the unwrapped positions (a periodic wrap at
 // setup does not count as a move), and its scale
 void FixFVMGas::position_signature(double *signature) const
@@ -1015,7 +1022,6 @@ void FixFVMGas::couple(bool allow_solve)
   }
   last_force_step = step;
   natoms_at_force = atom->natoms;
-  position_signature(signature_at_force);
   MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
 
   if (allow_solve && vtk_every > 0 && step % vtk_every == 0) write_vtk();

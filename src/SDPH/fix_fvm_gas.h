@@ -37,6 +37,7 @@ class FixFVMGas : public Fix {
   int setmask() override;
   void init() override;
   void setup(int) override;
+  void post_run() override;
   void initial_integrate(int) override;
   void post_force(int) override;
   double compute_scalar() override;
@@ -113,7 +114,7 @@ class FixFVMGas : public Fix {
   double **stored;
   bigint last_force_step;
   bigint natoms_at_force;          // atom count when the forces were stored
-  double signature_at_force[2];    // position_signature then (NaN: unknown)
+  double signature_at_force[2];    // position_signature at the end of the last run (NaN: unknown)
   void position_signature(double *signature) const;
   static constexpr int kStored = 5;    // force (3), dtheta source, heat into the particle [W]
 
