@@ -133,6 +133,8 @@ struct ParticleCoupling {
   double k;           // drag coefficient after partial elimination [kg/s]
   double beta;        // beta_gs at the particle [kg/m3/s]
   double vstar[3];    // velocity predicted without drag
+  // gas state at the particle, for the drag and the heat exchange
+  double alpha_g, slip, rho_g;
 };
 
 }    // namespace
@@ -800,18 +802,20 @@ void FixFVMGas::couple(bool allow_solve)
   const auto &uref = use_old ? s.u_old : s.u;
   for (auto &pc : pcs) {
     const int i = pc.i;
-    const double ag = std::min(sdph::fvm::interpolate(b, pc.cell, s.alpha), 1.0);
-    const double as = std::max(1.0 - ag, 1e-12);
+    pc.alpha_g = std::min(sdph::fvm::interpolate(b, pc.cell, s.alpha), 1.0);
+    const double as = std::max(1.0 - pc.alpha_g, 1e-12);
     double slip2 = 0.0;
     for (int d = 0; d < dim; d++) {
       const double dv = sdph::fvm::interpolate(b, pc.face[d], uref[d]) - v[i][d];
       slip2 += dv * dv;
     }
-    const double dmean = mode == Mode::sdph ? avec->dmean[i] : 2.0 * atom->radius[i];
+    pc.slip = std::sqrt(slip2);
+    const double dmean = particle_diameter(i);
     const double dvar = mode == Mode::sdph ? avec->dvar[i] : 0.0;
     if (dmean <= 0.0) error->one(FLERR, "fix fvm/gas: atom {} has dmean <= 0", atom->tag[i]);
-    if (ideal_gas) tr.rho_g = sdph::fvm::interpolate(b, pc.cell, s.rho);
-    pc.beta = sdph::beta_group(as, dmean, dvar, std::sqrt(slip2), dim, tr);
+    pc.rho_g = ideal_gas ? sdph::fvm::interpolate(b, pc.cell, s.rho) : rho_g;
+    tr.rho_g = pc.rho_g;
+    pc.beta = sdph::beta_group(as, dmean, dvar, pc.slip, dim, tr);
     const double kfull = pc.beta * pc.vs / as;
     pc.k = kfull / (1.0 + kfull * dt / rmass[i]);
     for (int d = 0; d < 3; d++) pc.vstar[d] = v[i][d] + dt * f[i][d] / rmass[i];
@@ -837,15 +841,9 @@ void FixFVMGas::couple(bool allow_solve)
     for (std::size_t n = 0; n < pcs.size(); n++) {
       const auto &pc = pcs[n];
       const int i = pc.i;
-      const double ag = std::min(sdph::fvm::interpolate(b, pc.cell, s.alpha), 1.0);
-      double slip2 = 0.0;
-      for (int d = 0; d < dim; d++) {
-        const double dv = sdph::fvm::interpolate(b, pc.face[d], uref[d]) - v[i][d];
-        slip2 += dv * dv;
-      }
+      const double ag = pc.alpha_g;
       const double d = particle_diameter(i);
-      const double rho_here = ideal_gas ? sdph::fvm::interpolate(b, pc.cell, s.rho) : rho_g;
-      const double re = rho_here * d * std::sqrt(slip2) / mu_g;
+      const double re = pc.rho_g * d * pc.slip / mu_g;
       const double nu = sdph::gunn_nusselt(ag, re, pr);
       // h_gs V_s / alpha_s = 6 k_g alpha_g Nu V_s / d^2 (no 1/alpha_s singularity)
       conductance[n] = 6.0 * k_g * ag * nu * pc.vs / (d * d);
