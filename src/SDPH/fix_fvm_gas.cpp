@@ -42,7 +42,9 @@ namespace {
 constexpr int kVectorSize = 17;
 const char *face_names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 
-// Halo exchange with the brick neighbours of LAMMPS's processor grid.
+// Halo exchange with the brick neighbours of LAMMPS's processor grid.  Along each axis both
+// directions are posted at once (one message latency per axis instead of two, and all fields
+// of a call in one message): the gas step of a small grid is bound by exchange latency.
 class MpiExchange : public sdph::fvm::Exchange {
  public:
   MpiExchange(MPI_Comm world, const int procneigh[3][2], const int procgrid[3]) : world_(world)
@@ -53,49 +55,54 @@ class MpiExchange : public sdph::fvm::Exchange {
       grid_[d] = procgrid[d];
     }
   }
-  void fill_halo(const Block &b, double *f) override
+  void fill_halo(const Block &b, double *f) override { fill_halo(b, &f, 1); }
+  void add_halo(const Block &b, double *f) override { add_halo(b, &f, 1); }
+  void fill_halo(const Block &b, double *const *f, int count) override
   {
     for (int d = 0; d < b.dim; d++) {
       const int n = b.n[d], g = b.g[d];
       if (grid_[d] == 1) {
-        if (b.periodic[d]) {
-          sdph::fvm::copy_slab(b, f, d, n - g, -g, g, false);
-          sdph::fvm::copy_slab(b, f, d, 0, n, g, false);
-        }
+        if (b.periodic[d])
+          for (int m = 0; m < count; m++) {
+            sdph::fvm::copy_slab(b, f[m], d, n - g, -g, g, false);
+            sdph::fvm::copy_slab(b, f[m], d, 0, n, g, false);
+          }
         continue;
       }
-      int lo, hi;
-      partners(b, d, lo, hi);
-      exchange(b, f, d, 0, lo, n, hi, false);    // my low slab -> low neighbour's high ghosts
-      exchange(b, f, d, n - g, hi, -g, lo, false);
+      // my low owned slab -> the low neighbour's high ghosts, my high one -> the high's low
+      exchange(b, f, count, d, 0, n - g, -g, n, false);
     }
   }
-  void add_halo(const Block &b, double *f) override
+  void add_halo(const Block &b, double *const *f, int count) override
   {
     for (int d = b.dim - 1; d >= 0; d--) {
       const int n = b.n[d], g = b.g[d];
-      std::vector<double> zero(sdph::fvm::slab_size(b, d, g), 0.0);
       if (grid_[d] == 1) {
         if (b.periodic[d]) {
-          sdph::fvm::copy_slab(b, f, d, -g, n - g, g, true);
-          sdph::fvm::copy_slab(b, f, d, n, 0, g, true);
-          sdph::fvm::unpack_slab(b, f, d, -g, g, zero.data(), false);
-          sdph::fvm::unpack_slab(b, f, d, n, g, zero.data(), false);
+          std::vector<double> zero(sdph::fvm::slab_size(b, d, g), 0.0);
+          for (int m = 0; m < count; m++) {
+            sdph::fvm::copy_slab(b, f[m], d, -g, n - g, g, true);
+            sdph::fvm::copy_slab(b, f[m], d, n, 0, g, true);
+            sdph::fvm::unpack_slab(b, f[m], d, -g, g, zero.data(), false);
+            sdph::fvm::unpack_slab(b, f[m], d, n, g, zero.data(), false);
+          }
         }
         continue;
       }
+      // my low ghosts -> the low neighbour's high owned slab, my high ghosts -> the high's low
+      exchange(b, f, count, d, -g, n, 0, n - g, true);
       int lo, hi;
       partners(b, d, lo, hi);
-      exchange(b, f, d, -g, lo, n - g, hi, true);    // my low ghosts -> low neighbour's owners
-      exchange(b, f, d, n, hi, 0, lo, true);
-      if (lo != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f, d, -g, g, zero.data(), false);
-      if (hi != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f, d, n, g, zero.data(), false);
+      std::vector<double> zero(sdph::fvm::slab_size(b, d, g), 0.0);
+      for (int m = 0; m < count; m++) {
+        if (lo != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f[m], d, -g, g, zero.data(), false);
+        if (hi != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f[m], d, n, g, zero.data(), false);
+      }
     }
   }
   void sum(double *v, int count) override
   {
-    std::vector<double> tmp(v, v + count);
-    MPI_Allreduce(tmp.data(), v, count, MPI_DOUBLE, MPI_SUM, world_);
+    MPI_Allreduce(MPI_IN_PLACE, v, count, MPI_DOUBLE, MPI_SUM, world_);
   }
   double max(double v) override
   {
@@ -113,16 +120,43 @@ class MpiExchange : public sdph::fvm::Exchange {
     lo = (b.at_low(d) && !b.periodic[d]) ? MPI_PROC_NULL : nb_[d][0];
     hi = (b.at_high(d) && !b.periodic[d]) ? MPI_PROC_NULL : nb_[d][1];
   }
-  // send slab [from, from+g) to `dest`, receive a slab from `src` into [to, to+g)
-  void exchange(const Block &b, double *f, int d, int from, int dest, int to, int src, bool add)
+  // Along axis d: send the slabs [send_lo, +g) to the low neighbour and [send_hi, +g) to the
+  // high one, receive theirs into [recv_lo, +g) (from the low) and [recv_hi, +g) (from the
+  // high), copying or adding.  The tags tell the two directions apart when both neighbours
+  // are the same rank (two ranks on a periodic axis).
+  void exchange(const Block &b, double *const *f, int count, int d, int send_lo, int send_hi,
+                int recv_lo, int recv_hi, bool add)
   {
-    const std::size_t n = sdph::fvm::slab_size(b, d, b.g[d]);
-    sbuf_.resize(n);
-    rbuf_.resize(n);
-    if (dest != MPI_PROC_NULL) sdph::fvm::pack_slab(b, f, d, from, b.g[d], sbuf_.data());
-    MPI_Sendrecv(sbuf_.data(), static_cast<int>(n), MPI_DOUBLE, dest, 7301, rbuf_.data(),
-                 static_cast<int>(n), MPI_DOUBLE, src, 7301, world_, MPI_STATUS_IGNORE);
-    if (src != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f, d, to, b.g[d], rbuf_.data(), add);
+    int lo, hi;
+    partners(b, d, lo, hi);
+    const int g = b.g[d];
+    const std::size_t m = sdph::fvm::slab_size(b, d, g), all = m * count;
+    sbuf_.resize(2 * all);
+    rbuf_.resize(2 * all);
+    double *to_lo = sbuf_.data(), *to_hi = to_lo + all;
+    double *from_lo = rbuf_.data(), *from_hi = from_lo + all;
+    constexpr int kTagDown = 7301, kTagUp = 7302;    // sent to the low / to the high neighbour
+    MPI_Request req[4];
+    int nreq = 0;
+    const int len = static_cast<int>(all);
+    if (lo != MPI_PROC_NULL) MPI_Irecv(from_lo, len, MPI_DOUBLE, lo, kTagUp, world_, &req[nreq++]);
+    if (hi != MPI_PROC_NULL)
+      MPI_Irecv(from_hi, len, MPI_DOUBLE, hi, kTagDown, world_, &req[nreq++]);
+    if (lo != MPI_PROC_NULL) {
+      for (int k = 0; k < count; k++) sdph::fvm::pack_slab(b, f[k], d, send_lo, g, to_lo + k * m);
+      MPI_Isend(to_lo, len, MPI_DOUBLE, lo, kTagDown, world_, &req[nreq++]);
+    }
+    if (hi != MPI_PROC_NULL) {
+      for (int k = 0; k < count; k++) sdph::fvm::pack_slab(b, f[k], d, send_hi, g, to_hi + k * m);
+      MPI_Isend(to_hi, len, MPI_DOUBLE, hi, kTagUp, world_, &req[nreq++]);
+    }
+    MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
+    // the high side first: with fewer than 2 g cells the two slabs overlap and the sums keep
+    // the order of the serial copies
+    for (int k = 0; k < count; k++) {
+      if (hi != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f[k], d, recv_hi, g, from_hi + k * m, add);
+      if (lo != MPI_PROC_NULL) sdph::fvm::unpack_slab(b, f[k], d, recv_lo, g, from_lo + k * m, add);
+    }
   }
 };
 

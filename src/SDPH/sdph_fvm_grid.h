@@ -99,6 +99,16 @@ namespace fvm {
     // Reverse: add the ghost slots into the owners they image, then zero the ghosts (used
     // after depositing particle quantities).
     virtual void add_halo(const Block &b, double *field) = 0;
+    // The same for several fields of one block at once: with MPI one message per neighbour
+    // carries all of them (the gas step is bound by the latency of its halo exchanges).
+    virtual void fill_halo(const Block &b, double *const *fields, int count)
+    {
+      for (int f = 0; f < count; f++) fill_halo(b, fields[f]);
+    }
+    virtual void add_halo(const Block &b, double *const *fields, int count)
+    {
+      for (int f = 0; f < count; f++) add_halo(b, fields[f]);
+    }
     virtual void sum(double *values, int count) = 0;
     virtual double max(double value) = 0;
     double sum(double value)
@@ -120,6 +130,8 @@ namespace fvm {
   // One block holding the whole grid; periodic axes wrap onto themselves.
   class SerialExchange : public Exchange {
    public:
+    using Exchange::add_halo;
+    using Exchange::fill_halo;
     void fill_halo(const Block &b, double *field) override;
     void add_halo(const Block &b, double *field) override;
     void sum(double *, int) override {}

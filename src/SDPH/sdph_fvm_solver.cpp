@@ -21,6 +21,42 @@ namespace fvm {
     }
   }    // namespace
 
+  void band_cholesky(std::vector<double> &a, int n, int band)
+  {
+    const int w = band + 1;
+    for (int r = 0; r < n; r++) {
+      double *ar = &a[static_cast<std::size_t>(r) * w];
+      const int j0 = std::max(0, r - band);
+      for (int j = j0; j < r; j++) {
+        const double *aj = &a[static_cast<std::size_t>(j) * w];
+        double v = ar[r - j];
+        for (int m = std::max(j0, j - band); m < j; m++) v -= ar[r - m] * aj[j - m];
+        ar[r - j] = v / aj[0];
+      }
+      const double diag = ar[0];
+      double v = diag;
+      for (int m = j0; m < r; m++) v -= ar[r - m] * ar[r - m];
+      ar[0] = v > 1e-12 * std::fabs(diag) ? std::sqrt(v) : std::sqrt(diag > 0.0 ? diag : 1.0);
+    }
+  }
+
+  void band_cholesky_solve(const std::vector<double> &l, int n, int band, std::vector<double> &x)
+  {
+    const int w = band + 1;
+    for (int r = 0; r < n; r++) {
+      const double *lr = &l[static_cast<std::size_t>(r) * w];
+      double v = x[r];
+      for (int j = std::max(0, r - band); j < r; j++) v -= lr[r - j] * x[j];
+      x[r] = v / lr[0];
+    }
+    for (int r = n - 1; r >= 0; r--) {
+      double v = x[r];
+      for (int i = r + 1; i <= std::min(n - 1, r + band); i++)
+        v -= l[static_cast<std::size_t>(i) * w + (i - r)] * x[i];
+      x[r] = v / l[static_cast<std::size_t>(r) * w];
+    }
+  }
+
   GasSolver::GasSolver(const Block &block_in, const std::array<FaceBc, 6> &bc_in,
                        const GasProperties &gas_in, const SolverSettings &settings_in,
                        Exchange &exchange) :
@@ -229,18 +265,18 @@ namespace fvm {
 
   void GasSolver::update_ghosts()
   {
-    ex.fill_halo(block, alpha.data());
+    double *fields[3 + 3 * 3];
+    int count = 0;
+    for (auto *f : {&alpha, &alpha_old, &p}) fields[count++] = f->data();
+    for (int d = 0; d < block.dim; d++)
+      for (auto *f : {&alpha_face[d], &alpha_face_old[d], &u[d]}) fields[count++] = f->data();
+    ex.fill_halo(block, fields, count);    // one exchange for all (each fill_bc sees only its own)
     fill_bc(alpha, Kind::scalar, -1);
-    ex.fill_halo(block, alpha_old.data());
     fill_bc(alpha_old, Kind::scalar, -1);
-    ex.fill_halo(block, p.data());
     fill_bc(p, Kind::pressure, -1);
     for (int d = 0; d < block.dim; d++) {
-      ex.fill_halo(block, alpha_face[d].data());
       fill_bc(alpha_face[d], Kind::face_alpha, d);
-      ex.fill_halo(block, alpha_face_old[d].data());
       fill_bc(alpha_face_old[d], Kind::face_alpha, d);
-      ex.fill_halo(block, u[d].data());
       fill_bc(u[d], Kind::velocity, d);
     }
   }
@@ -460,6 +496,114 @@ namespace fvm {
       C.t.assign(n, 0.0);
       mg.push_back(C);
     }
+    setup_direct_coarse();
+  }
+
+  void GasSolver::setup_direct_coarse()
+  {
+    direct = DirectCoarse();
+    const Block &b0 = block;
+    if (!has_outlet || b0.periodic[b0.dim - 1]) return;
+    // Each level's global extent and this rank's offset in it, from the level-0 offsets:
+    // ranks that share an offset along an axis share their extent along it at every level
+    // (a brick decomposition), so summing (extent, 1) at each rank's level-0 offset and
+    // dividing gives every rank's extent.
+    const std::size_t nlevels = mg.size();
+    std::size_t slots = 0;
+    for (int d = 0; d < 3; d++) slots += b0.nglobal[d];
+    std::vector<double> acc(2 * nlevels * slots, 0.0);
+    auto slot = [&](std::size_t l, int d, int s) {
+      std::size_t base = l * slots;
+      for (int e = 0; e < d; e++) base += b0.nglobal[e];
+      return base + s;
+    };
+    for (std::size_t l = 0; l < nlevels; l++)
+      for (int d = 0; d < 3; d++) {
+        acc[slot(l, d, b0.lo[d])] += mg[l].b.n[d];
+        acc[nlevels * slots + slot(l, d, b0.lo[d])] += 1.0;
+      }
+    ex.sum(acc.data(), static_cast<int>(acc.size()));
+    // the finest level whose banded factorisation costs at most ~16 flops per fine cell
+    double fine_cells = 1.0;
+    for (int d = 0; d < 3; d++) fine_cells *= b0.nglobal[d];
+    const double budget = std::max(16.0 * fine_cells, 4096.0);
+    for (std::size_t l = 0; l < nlevels; l++) {
+      DirectCoarse dc;
+      for (int d = 0; d < 3; d++) {
+        dc.n[d] = 0;
+        for (int s = 0; s < b0.nglobal[d]; s++) {
+          const double count = acc[nlevels * slots + slot(l, d, s)];
+          if (count <= 0.0) continue;
+          const int extent = static_cast<int>(std::lround(acc[slot(l, d, s)] / count));
+          if (s < b0.lo[d]) dc.offset[d] += extent;
+          dc.n[d] += extent;
+        }
+      }
+      dc.band = b0.dim == 2 ? dc.n[0] : dc.n[0] * dc.n[1];
+      const double total = static_cast<double>(dc.n[0]) * dc.n[1] * dc.n[2];
+      if (total * dc.band * dc.band > budget) continue;
+      dc.active = true;
+      dc.rhs.assign(static_cast<std::size_t>(total), 0.0);
+      direct = dc;
+      mg.erase(mg.begin() + static_cast<std::ptrdiff_t>(l) + 1, mg.end());
+      return;
+    }
+  }
+
+  // Every rank adds its rows of the coarsest operator into the lower band of the whole
+  // level's matrix; one global sum (each entry has one contributor, so the sum is exact and
+  // the same on all ranks); then the factorisation.
+  void GasSolver::factor_direct_coarse()
+  {
+    const Level &C = mg.back();
+    const Block &cb = C.b;
+    const int w = direct.band + 1;
+    const int total = direct.n[0] * direct.n[1] * direct.n[2];
+    direct.factor.assign(static_cast<std::size_t>(total) * w, 0.0);
+    for (int k = 0; k < cb.n[2]; k++)
+      for (int j = 0; j < cb.n[1]; j++)
+        for (int i = 0; i < cb.n[0]; i++) {
+          const std::size_t c = cb.idx(i, j, k), row = direct.global_index(i, j, k);
+          double *a = &direct.factor[row * w];
+          a[0] += C.A.ap[c];
+          for (int e = 0; e < cb.dim; e++)
+            for (int s = 0; s < 2; s++) {
+              const double coupling = C.A.an[2 * e + s][c];
+              if (coupling == 0.0) continue;
+              int g[3] = {direct.offset[0] + i, direct.offset[1] + j, direct.offset[2] + k};
+              g[e] += s == 1 ? 1 : -1;
+              if (block.periodic[e])
+                g[e] = (g[e] + direct.n[e]) % direct.n[e];
+              else if (g[e] < 0 || g[e] >= direct.n[e])
+                continue;
+              const std::size_t col = static_cast<std::size_t>(g[0]) +
+                  static_cast<std::size_t>(direct.n[0]) *
+                      (g[1] + static_cast<std::size_t>(direct.n[1]) * g[2]);
+              if (col < row)
+                a[row - col] -= coupling;
+              else if (col == row)
+                a[0] -= coupling;
+            }
+        }
+    ex.sum(direct.factor.data(), static_cast<int>(direct.factor.size()));
+    band_cholesky(direct.factor, total, direct.band);
+  }
+
+  void GasSolver::solve_direct_coarse(Level &L)
+  {
+    const Block &cb = L.b;
+    std::fill(direct.rhs.begin(), direct.rhs.end(), 0.0);
+    for (int k = 0; k < cb.n[2]; k++)
+      for (int j = 0; j < cb.n[1]; j++)
+        for (int i = 0; i < cb.n[0]; i++)
+          direct.rhs[direct.global_index(i, j, k)] = L.r[cb.idx(i, j, k)];
+    ex.sum(direct.rhs.data(), static_cast<int>(direct.rhs.size()));
+    band_cholesky_solve(direct.factor, static_cast<int>(direct.rhs.size()), direct.band,
+                        direct.rhs);
+    for (int k = 0; k < cb.n[2]; k++)
+      for (int j = 0; j < cb.n[1]; j++)
+        for (int i = 0; i < cb.n[0]; i++)
+          L.z[cb.idx(i, j, k)] = direct.rhs[direct.global_index(i, j, k)];
   }
 
   // Galerkin coarse operators P^T A P with piecewise-constant P on box aggregates: the coarse
@@ -504,6 +648,7 @@ namespace fvm {
         for (auto &a : C.A.an) a[c] *= 0.5;
       }
     }
+    if (direct.active) factor_direct_coarse();
   }
 
   // Red-black Gauss-Seidel half sweeps (colour by local index parity; each half sweep sees
@@ -540,6 +685,10 @@ namespace fvm {
   void GasSolver::vcycle(std::size_t l)
   {
     Level &L = mg[l];
+    if (l + 1 == mg.size() && direct.active) {
+      solve_direct_coarse(L);
+      return;
+    }
     if (l + 1 == mg.size()) {
       // coarsest level: symmetric Gauss-Seidel sweeps
       for (int sweep = 0; sweep < 8; sweep++) {
@@ -720,7 +869,8 @@ namespace fvm {
   {
     const Block &b = block;
     const double V = b.cell_volume();
-    for (int d = 0; d < b.dim; d++) ex.fill_halo(b, dcoef[d].data());
+    double *dc[3] = {dcoef[0].data(), dcoef[1].data(), dcoef[2].data()};
+    ex.fill_halo(b, dc, b.dim);
     double imb_sum = 0.0, ref = 0.0;
     for (std::size_t c = 0; c < b.size; c++) {
       if (!owned_cells[c]) continue;

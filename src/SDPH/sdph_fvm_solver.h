@@ -58,6 +58,15 @@ namespace fvm {
     double inventory_before = 0.0, inventory_after = 0.0;    // kg of gas in the grid
   };
 
+  // Banded Cholesky factorisation, in place, of a symmetric positive definite n x n matrix
+  // stored by the rows of its lower band: a[r * (band + 1) + k] = A(r, r - k), k = 0..band
+  // (entries before column 0 unused).  A pivot that is not positive (a singular block, e.g.
+  // an all-Neumann region) takes the square root of the diagonal instead, so the factor is
+  // still a symmetric positive definite preconditioner.
+  void band_cholesky(std::vector<double> &a, int n, int band);
+  // Solve L L^T x = b with the factor of band_cholesky; b in x on entry.
+  void band_cholesky_solve(const std::vector<double> &l, int n, int band, std::vector<double> &x);
+
   class GasSolver {
    public:
     GasSolver(const Block &block, const std::array<FaceBc, 6> &bc, const GasProperties &gas,
@@ -159,6 +168,29 @@ namespace fvm {
       int aggregate(int d, int i) const { return coarsened[d] ? std::min(i / 2, b.n[d] - 1) : i; }
     };
     std::vector<Level> mg;    // mg[0]: the pressure grid itself (coefficients copied from pc)
+    // The coarsest level solved directly instead of by Gauss-Seidel sweeps: each rank sums
+    // the whole level's rows from all ranks into one banded matrix (once per pressure solve),
+    // factors it and, in every V-cycle, solves it for the summed residual: one reduction
+    // instead of the sweeps' dozens of halo exchanges, and an exact coarse correction.  Used
+    // when the gas has an outlet (a non-singular operator) and the slowest axis of the
+    // storage order is not periodic (its wrap-around coupling would leave the band).
+    struct DirectCoarse {
+      bool active = false;
+      int n[3] = {1, 1, 1};         // cells of the whole level
+      int offset[3] = {0, 0, 0};    // global index of this rank's first cell of the level
+      int band = 0;
+      std::vector<double> factor, rhs;
+      std::size_t global_index(int i, int j, int k) const
+      {
+        return static_cast<std::size_t>(offset[0] + i) +
+            static_cast<std::size_t>(n[0]) *
+            (static_cast<std::size_t>(offset[1] + j) +
+             static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(offset[2] + k));
+      }
+    } direct;
+    void setup_direct_coarse();
+    void factor_direct_coarse();
+    void solve_direct_coarse(Level &L);
     void build_hierarchy();
     void coarse_operators();
     void smooth(Level &L, int sweeps, bool zero_start, bool backward);

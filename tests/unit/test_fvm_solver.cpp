@@ -258,3 +258,62 @@ TEST(FvmSolver, ThreeDimensionalPoiseuilleAndPackedBed)
     EXPECT_NEAR(dpdl / ergun, 1.0, 0.02);
   }
 }
+
+// The banded Cholesky of the multigrid's direct coarse solve: a 2-D five-point operator on a
+// 7 x 5 grid, periodic along x (its wrap-around coupling is the widest entry of the band),
+// with a Dirichlet-like diagonal shift; the solution must reproduce the right-hand side.
+TEST(FvmSolver, BandCholeskySolvesAPeriodicFivePointOperator)
+{
+  const int nx = 7, ny = 5, n = nx * ny, band = nx, w = band + 1;
+  std::vector<double> a(static_cast<std::size_t>(n) * w, 0.0);
+  auto lower = [&](int r, int c) -> double & {
+    return a[static_cast<std::size_t>(r) * w + (r - c)];
+  };
+  std::vector<std::vector<double>> dense(n, std::vector<double>(n, 0.0));
+  for (int j = 0; j < ny; j++)
+    for (int i = 0; i < nx; i++) {
+      const int r = i + nx * j;
+      const double kx = 1.0 + 0.1 * i, ky = 2.0 + 0.05 * j;
+      dense[r][r] += 2.0 * kx + 2.0 * ky + (j == 0 ? 0.5 : 0.0);
+      const int west = (i + nx - 1) % nx + nx * j;
+      dense[r][west] -= kx;
+      dense[west][r] -= kx;
+      if (j > 0) {
+        dense[r][r - nx] -= ky;
+        dense[r - nx][r] -= ky;
+      }
+    }
+  // halved off-diagonals: strictly diagonally dominant, so positive definite
+  for (int r = 0; r < n; r++)
+    for (int c = 0; c < n; c++)
+      if (r != c) dense[r][c] *= 0.5;
+  for (int r = 0; r < n; r++)
+    for (int c = std::max(0, r - band); c <= r; c++) lower(r, c) = dense[r][c];
+  std::vector<double> b(n), x(n);
+  for (int r = 0; r < n; r++) b[r] = x[r] = std::sin(1.0 + r);
+  band_cholesky(a, n, band);
+  band_cholesky_solve(a, n, band, x);
+  double worst = 0.0;
+  for (int r = 0; r < n; r++) {
+    double ax = 0.0;
+    for (int c = 0; c < n; c++) ax += dense[r][c] * x[c];
+    worst = std::max(worst, std::fabs(ax - b[r]));
+  }
+  EXPECT_LT(worst, 1e-12);
+}
+
+// A singular block (rows without any coupling to a fixed value) must not produce a non-finite
+// factor: the pivot falls back to the diagonal.
+TEST(FvmSolver, BandCholeskyStaysFiniteOnASingularOperator)
+{
+  const int n = 4, band = 1, w = band + 1;
+  std::vector<double> a(static_cast<std::size_t>(n) * w, 0.0);
+  for (int r = 0; r < n; r++) {
+    a[r * w] = (r == 0 || r == n - 1) ? 1.0 : 2.0;    // 1-D Neumann Laplacian: singular
+    if (r > 0) a[r * w + 1] = -1.0;
+  }
+  band_cholesky(a, n, band);
+  std::vector<double> x = {1.0, -1.0, 1.0, -1.0};
+  band_cholesky_solve(a, n, band, x);
+  for (double v : x) EXPECT_TRUE(std::isfinite(v));
+}
