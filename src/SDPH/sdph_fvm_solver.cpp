@@ -99,7 +99,9 @@ namespace fvm {
       mom[d].rhs.assign(n, 0.0);
       for (auto &a : mom[d].an) a.assign(n, 0.0);
     }
-    for (auto *v : {&kr, &kr0, &kp, &kv, &ks, &kt, &kz, &ky}) v->assign(n, 0.0);
+    for (auto *v : {&kr, &kp, &kv, &kz}) v->assign(n, 0.0);
+    for (auto *w : {&mw.x, &mw.y, &mw.r, &mw.r0, &mw.p, &mw.v, &mw.s, &mw.t, &mw.z, &mw.zs})
+      for (int d = 0; d < block.dim; d++) (*w)[d].assign(n, 0.0);
 
     const Block &b = block;
     for (int k = 0; k < b.n[2]; k++)
@@ -281,24 +283,38 @@ namespace fvm {
     }
   }
 
-  double GasSolver::gas_mass() const
+  double GasSolver::local_gas_mass() const
   {
     double m = 0.0;
     const Block &b = block;
     if (variable_density) {
       for (std::size_t c = 0; c < b.size; c++)
         if (owned_cells[c]) m += alpha[c] * rho[c];
-      return ex.sum(m * b.cell_volume());
+      return m * b.cell_volume();
     }
     for (std::size_t c = 0; c < b.size; c++)
       if (owned_cells[c]) m += alpha[c];
-    return ex.sum(m * gas.rho * b.cell_volume());
+    return m * gas.rho * b.cell_volume();
+  }
+
+  double GasSolver::gas_mass() const
+  {
+    return ex.sum(local_gas_mass());
   }
 
   void GasSolver::boundary_flow(double &in, double &out) const
   {
+    double io[2];
+    local_boundary_flow(io);
+    ex.sum(io, 2);
+    in = io[0];
+    out = io[1];
+  }
+
+  void GasSolver::local_boundary_flow(double io[2]) const
+  {
     const Block &b = block;
-    double io[2] = {0.0, 0.0};
+    io[0] = io[1] = 0.0;
     for (int a = 0; a < b.dim; a++) {
       if (b.periodic[a]) continue;
       const double area = b.cell_volume() / b.h[a];
@@ -322,9 +338,6 @@ namespace fvm {
             }
       }
     }
-    ex.sum(io, 2);
-    in = io[0];
-    out = io[1];
   }
 
   // Momentum of axis d (T1-3) on the staggered control volumes; returns the sum of |residual|
@@ -734,55 +747,155 @@ namespace fvm {
     return ex.sum(s);
   }
 
-  // Jacobi-preconditioned BiCGStab (van der Vorst 1992) for the momentum systems.
-  int GasSolver::bicgstab(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
-                          double rtol, int maxit)
+  // Jacobi-preconditioned BiCGStab (van der Vorst 1992) for the momentum systems of all
+  // axes at once: the systems are independent, but iterating them in lockstep lets one halo
+  // message and one reduction serve all of them, and the reductions of each iteration are
+  // grouped into three (r0.v; s.s, t.s, t.t; r.r, r0.r), since the gas step is bound by
+  // their latency.  Each system stops on its own criterion; the iterates are those of
+  // separate solves.  Returns the largest iteration count.
+  int GasSolver::solve_momentum(double rtol, int maxit)
   {
-    const std::size_t n = block.size;
-    apply(s, mask, x, ky);
-    for (std::size_t c = 0; c < n; c++) {
-      kr[c] = mask[c] ? s.rhs[c] - ky[c] : 0.0;
-      kr0[c] = kr[c];
-      kp[c] = kv[c] = 0.0;
-    }
-    const double r0n = std::sqrt(dot(kr, kr, mask));
-    if (r0n == 0.0) return 0;
-    double rho_old = 1.0, alpha = 1.0, omega = 1.0;
-    int it = 0;
-    for (it = 1; it <= maxit; it++) {
-      const double rho_new = dot(kr0, kr, mask);
-      if (rho_new == 0.0) break;
-      const double beta = (rho_new / rho_old) * (alpha / omega);
-      for (std::size_t c = 0; c < n; c++)
-        if (mask[c]) kp[c] = kr[c] + beta * (kp[c] - omega * kv[c]);
-      for (std::size_t c = 0; c < n; c++) kz[c] = mask[c] ? kp[c] / s.ap[c] : 0.0;
-      apply(s, mask, kz, kv);
-      const double r0v = dot(kr0, kv, mask);
-      if (r0v == 0.0) break;
-      alpha = rho_new / r0v;
-      for (std::size_t c = 0; c < n; c++)
-        if (mask[c]) {
-          x[c] += alpha * kz[c];
-          ks[c] = kr[c] - alpha * kv[c];
+    const Block &b = block;
+    const std::size_t n = b.size;
+    const int dim = b.dim;
+    double *halo[3];
+    auto exchange_all = [&](std::array<std::vector<double>, 3> MomentumWork::*field,
+                            const bool *which) {
+      int count = 0;
+      for (int d = 0; d < dim; d++)
+        if (which[d]) halo[count++] = (mw.*field)[d].data();
+      ex.fill_halo(b, halo, count);
+    };
+    auto multiply = [&](int d, const std::vector<double> &x, std::vector<double> &y) {
+      const Stencil &st = mom[d];
+      const std::vector<char> &mask = solved[d];
+      for (std::size_t c = 0; c < n; c++) {
+        if (!mask[c]) continue;
+        double v = st.ap[c] * x[c];
+        for (int e = 0; e < dim; e++) {
+          const int se = b.stride[e];
+          v -= st.an[2 * e][c] * x[c - se] + st.an[2 * e + 1][c] * x[c + se];
         }
-      if (std::sqrt(dot(ks, ks, mask)) <= rtol * r0n) {
-        for (std::size_t c = 0; c < n; c++)
-          if (mask[c]) kr[c] = ks[c];
-        break;
+        y[c] = v;
       }
-      for (std::size_t c = 0; c < n; c++) kz[c] = mask[c] ? ks[c] / s.ap[c] : 0.0;
-      apply(s, mask, kz, kt);
-      const double tt = dot(kt, kt, mask);
-      omega = tt > 0 ? dot(kt, ks, mask) / tt : 0.0;
+    };
+    auto local_dot = [&](int d, const std::vector<double> &x, const std::vector<double> &y) {
+      const std::vector<char> &mask = solved[d];
+      double v = 0.0;
       for (std::size_t c = 0; c < n; c++)
-        if (mask[c]) {
-          x[c] += omega * kz[c];
-          kr[c] = ks[c] - omega * kt[c];
-        }
-      if (std::sqrt(dot(kr, kr, mask)) <= rtol * r0n || omega == 0.0) break;
-      rho_old = rho_new;
+        if (mask[c]) v += x[c] * y[c];
+      return v;
+    };
+    bool active[3] = {false, false, false}, all[3] = {true, true, true};
+    double r0n[3] = {0, 0, 0}, rho_old[3] = {1, 1, 1}, rho_new[3] = {0, 0, 0};
+    double alpha[3] = {1, 1, 1}, omega[3] = {1, 1, 1}, red[9];
+    for (int d = 0; d < dim; d++) mw.x[d].swap(u[d]);    // solve in place, u exchanged below
+    exchange_all(&MomentumWork::x, all);
+    for (int d = 0; d < dim; d++) {
+      multiply(d, mw.x[d], mw.y[d]);
+      const std::vector<char> &mask = solved[d];
+      for (std::size_t c = 0; c < n; c++) {
+        mw.r[d][c] = mask[c] ? mom[d].rhs[c] - mw.y[d][c] : 0.0;
+        mw.r0[d][c] = mw.r[d][c];
+        mw.p[d][c] = mw.v[d][c] = 0.0;
+      }
+      red[d] = local_dot(d, mw.r[d], mw.r[d]);
     }
-    return it;
+    ex.sum(red, dim);
+    for (int d = 0; d < dim; d++) {
+      r0n[d] = std::sqrt(red[d]);
+      rho_new[d] = red[d];    // r0 = r
+      active[d] = r0n[d] > 0.0;
+    }
+    int it = 0, worst = 0;
+    for (it = 1; it <= maxit; it++) {
+      bool any = false;
+      for (int d = 0; d < dim; d++) any = any || active[d];
+      if (!any) break;
+      for (int d = 0; d < dim; d++) {
+        if (!active[d]) continue;
+        worst = it;
+        const std::vector<char> &mask = solved[d];
+        const double beta = (rho_new[d] / rho_old[d]) * (alpha[d] / omega[d]);
+        for (std::size_t c = 0; c < n; c++)
+          if (mask[c]) mw.p[d][c] = mw.r[d][c] + beta * (mw.p[d][c] - omega[d] * mw.v[d][c]);
+        for (std::size_t c = 0; c < n; c++) mw.z[d][c] = mask[c] ? mw.p[d][c] / mom[d].ap[c] : 0.0;
+      }
+      exchange_all(&MomentumWork::z, active);
+      for (int d = 0; d < dim; d++) {
+        red[d] = 0.0;
+        if (!active[d]) continue;
+        multiply(d, mw.z[d], mw.v[d]);
+        red[d] = local_dot(d, mw.r0[d], mw.v[d]);
+      }
+      ex.sum(red, dim);
+      for (int d = 0; d < dim; d++) {
+        if (!active[d]) continue;
+        if (red[d] == 0.0) {
+          active[d] = false;
+          continue;
+        }
+        const std::vector<char> &mask = solved[d];
+        alpha[d] = rho_new[d] / red[d];
+        for (std::size_t c = 0; c < n; c++)
+          if (mask[c]) {
+            mw.x[d][c] += alpha[d] * mw.z[d][c];
+            mw.s[d][c] = mw.r[d][c] - alpha[d] * mw.v[d][c];
+          }
+        for (std::size_t c = 0; c < n; c++) mw.zs[d][c] = mask[c] ? mw.s[d][c] / mom[d].ap[c] : 0.0;
+      }
+      exchange_all(&MomentumWork::zs, active);
+      for (int d = 0; d < dim; d++) {
+        red[3 * d] = red[3 * d + 1] = red[3 * d + 2] = 0.0;
+        if (!active[d]) continue;
+        multiply(d, mw.zs[d], mw.t[d]);
+        red[3 * d] = local_dot(d, mw.s[d], mw.s[d]);
+        red[3 * d + 1] = local_dot(d, mw.t[d], mw.s[d]);
+        red[3 * d + 2] = local_dot(d, mw.t[d], mw.t[d]);
+      }
+      ex.sum(red, 3 * dim);
+      bool continuing[3] = {false, false, false};
+      for (int d = 0; d < dim; d++) {
+        if (!active[d]) continue;
+        const std::vector<char> &mask = solved[d];
+        if (std::sqrt(red[3 * d]) <= rtol * r0n[d]) {    // converged at the half step
+          for (std::size_t c = 0; c < n; c++)
+            if (mask[c]) mw.r[d][c] = mw.s[d][c];
+          active[d] = false;
+          continue;
+        }
+        const double tt = red[3 * d + 2];
+        omega[d] = tt > 0 ? red[3 * d + 1] / tt : 0.0;
+        for (std::size_t c = 0; c < n; c++)
+          if (mask[c]) {
+            mw.x[d][c] += omega[d] * mw.zs[d][c];
+            mw.r[d][c] = mw.s[d][c] - omega[d] * mw.t[d][c];
+          }
+        continuing[d] = true;
+      }
+      for (int d = 0; d < dim; d++) {
+        red[2 * d] = red[2 * d + 1] = 0.0;
+        if (!continuing[d]) continue;
+        red[2 * d] = local_dot(d, mw.r[d], mw.r[d]);
+        red[2 * d + 1] = local_dot(d, mw.r0[d], mw.r[d]);
+      }
+      bool any_continuing = false;
+      for (int d = 0; d < dim; d++) any_continuing = any_continuing || continuing[d];
+      if (!any_continuing) continue;
+      ex.sum(red, 2 * dim);
+      for (int d = 0; d < dim; d++) {
+        if (!continuing[d]) continue;
+        if (std::sqrt(red[2 * d]) <= rtol * r0n[d] || omega[d] == 0.0) {
+          active[d] = false;
+          continue;
+        }
+        rho_old[d] = rho_new[d];
+        rho_new[d] = red[2 * d + 1];
+        if (rho_new[d] == 0.0) active[d] = false;    // breakdown: keep the iterate
+      }
+    }
+    for (int d = 0; d < dim; d++) mw.x[d].swap(u[d]);
+    return worst;
   }
 
   // Preconditioned conjugate gradients for the (symmetric) pressure-correction equation.  A
@@ -793,9 +906,11 @@ namespace fvm {
   {
     const std::size_t n = block.size;
     const Block &b = block;
-    double ncell = 0.0;
-    for (std::size_t c = 0; c < n; c++) ncell += mask[c];
-    ncell = ex.sum(ncell);
+    double ncell = 0.0;    // only a singular system needs it
+    if (singular) {
+      for (std::size_t c = 0; c < n; c++) ncell += mask[c];
+      ncell = ex.sum(ncell);
+    }
     std::vector<double> rhs = s.rhs;
     if (singular) {
       double mean = 0.0;
@@ -917,10 +1032,11 @@ namespace fvm {
       pc.rhs[c] = -m;
       imb_sum += std::fabs(m);
     }
-    double sums[3] = {imb_sum, ref, 0.0};
+    // the gas inventory (for the reference below) in the same reduction
+    double sums[4] = {imb_sum, ref, 0.0, local_gas_mass()};
     for (std::size_t c = 0; c < b.size; c++)
       if (owned_cells[c]) sums[2] += pc.rhs[c];
-    ex.sum(sums, 3);
+    ex.sum(sums, 4);
     if (!has_outlet) {
       // closed or periodic: the mean imbalance is the round-off of sum(alpha - alpha_old),
       // which no velocity can remove; measure the residual without it
@@ -932,7 +1048,7 @@ namespace fvm {
         if (owned_cells[c]) sdev += std::fabs(pc.rhs[c] - mean);
       sums[0] = ex.sum(sdev);
     }
-    const double inventory_rate = gas_mass() / dt;
+    const double inventory_rate = sums[3] / dt;
     // reference: the mass fluxes, or 1e-8 of the gas inventory per step for a gas at rest
     const double residual = sums[0] / (sums[1] + 1e-8 * inventory_rate);
     // an outer iteration that will be followed by another only needs a rough correction (the
@@ -982,8 +1098,7 @@ namespace fvm {
       double rr[2] = {res, ref};
       ex.sum(rr, 2);
       rep.residual_u = rr[1] > 0 ? rr[0] / rr[1] : 0.0;
-      for (int d = 0; d < b.dim; d++)
-        bicgstab(mom[d], solved[d], u[d], settings.momentum_rtol, settings.max_momentum_iterations);
+      solve_momentum(settings.momentum_rtol, settings.max_momentum_iterations);
       update_ghosts();
       rep.residual_c =
           pressure_correction(dt, rep.pressure_iterations, rep.residual_u < settings.tolerance);
@@ -992,11 +1107,13 @@ namespace fvm {
         break;
       }
     }
-    double in = 0.0, out = 0.0;
-    boundary_flow(in, out);
-    rep.mass_in = in * dt;
-    rep.mass_out = out * dt;
-    rep.inventory_after = gas_mass();
+    double flows[3];    // in, out, inventory: one reduction
+    local_boundary_flow(flows);
+    flows[2] = local_gas_mass();
+    ex.sum(flows, 3);
+    rep.mass_in = flows[0] * dt;
+    rep.mass_out = flows[1] * dt;
+    rep.inventory_after = flows[2];
     alpha_old = alpha;
     for (int d = 0; d < b.dim; d++) alpha_face_old[d] = alpha_face[d];
     if (variable_density) {

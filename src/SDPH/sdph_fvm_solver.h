@@ -93,9 +93,11 @@ namespace fvm {
       return rho_face[d][f] * alpha_face[d][f] * u[d][f] * (block.cell_volume() / block.h[d]);
     }
     // Fill only the boundary faces and boundary ghosts of u (after changing inlet velocities).
-    double gas_mass() const;    // global, kg (per metre of depth in 2-D)
+    double gas_mass() const;          // global, kg (per metre of depth in 2-D)
+    double local_gas_mass() const;    // this rank's owned cells' share
     // Net mass flow rate into the domain through the boundary, kg/s, from the current fields.
     void boundary_flow(double &in, double &out) const;
+    void local_boundary_flow(double in_out[2]) const;    // this rank's boundary faces
     // Inlet velocity (into the domain) of boundary face slot ijk.
     double inlet_velocity(int axis, int side, const int ijk[3]) const;
     // Index of the first inlet patch of the face that holds the centre of boundary face slot
@@ -137,16 +139,19 @@ namespace fvm {
     Stencil pc;
     std::vector<double> pcorr;
     bool has_outlet = false;
-    // work vectors of the Krylov solvers
-    std::vector<double> kr, kr0, kp, kv, ks, kt, kz, ky;
+    // work vectors of the Krylov solvers: pressure CG, momentum BiCGStab (one per axis;
+    // x holds the velocity being solved for, swapped in and out of u)
+    std::vector<double> kr, kp, kv, kz;
+    struct MomentumWork {
+      std::array<std::vector<double>, 3> x, y, r, r0, p, v, s, t, z, zs;
+    } mw;
 
     enum class Kind { scalar, pressure, pcorr, face_alpha, velocity };
     void fill_bc(std::vector<double> &f, Kind kind, int comp);
     double assemble_momentum(int d, double dt, double &ref);
     void apply(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
                std::vector<double> &y);
-    int bicgstab(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
-                 double rtol, int maxit);
+    int solve_momentum(double rtol, int maxit);
     int pcg(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x, double rtol,
             double atol, int maxit, bool singular);
     double dot(const std::vector<double> &a, const std::vector<double> &b,
