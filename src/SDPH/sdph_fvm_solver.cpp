@@ -7,17 +7,16 @@ namespace sdph {
 namespace fvm {
 
   namespace {
-    // van Leer limiter (second order in smooth regions, TVD).
-    double van_leer(double r)
-    {
-      return (r + std::fabs(r)) / (1.0 + std::fabs(r));
-    }
-    // Face value by the TVD scheme from the upwind (U), downwind (D) and far-upwind (UU) values.
+    // Face value by the van Leer TVD scheme (second order in smooth regions) from the upwind
+    // (U), downwind (D) and far-upwind (UU) values: U + psi(r) (D - U) / 2 with
+    // psi(r) = (r + |r|) / (1 + |r|), r = (U - UU) / (D - U), written with one division,
+    // (a |d| + |a| d) / (|a| + |d|), a = U - UU, d = D - U (zero where a and d differ in sign).
     double tvd_face(double uu, double up, double dn)
     {
-      const double den = dn - up;
-      if (std::fabs(den) < 1e-300) return up;
-      return up + 0.5 * van_leer((up - uu) / den) * den;
+      const double a = up - uu, d = dn - up;
+      const double den = std::fabs(a) + std::fabs(d);
+      if (den < 1e-300) return up;
+      return up + 0.5 * (a * std::fabs(d) + std::fabs(a) * d) / den;
     }
   }    // namespace
 
@@ -351,97 +350,95 @@ namespace fvm {
     const std::vector<double> &ud = u[d];
     double res = 0.0;
     const double relax = settings.relax_u;
-    for (std::size_t c = 0; c < b.size; c++) {
-      if (!solved[d][c]) continue;
-      // local index along each axis of this face slot
-      int ijk[3];
-      {
-        std::size_t r = c;
-        ijk[2] = static_cast<int>(r / b.stride[2]) - b.g[2];
-        r %= b.stride[2];
-        ijk[1] = static_cast<int>(r / b.stride[1]) - b.g[1];
-        ijk[0] = static_cast<int>(r % b.stride[1]) - b.g[0];
-      }
-      const std::size_t cw = c - sd;
-      double sum_an = 0.0, net = 0.0, diag_fold = 0.0, b_fixed = 0.0, deferred = 0.0;
-      for (int e = 0; e < b.dim; e++) {
-        const int se = b.stride[e];
-        const double A = V / b.h[e];
-        double F[2], Dc[2];
-        if (e == d) {
-          F[1] = rho[c] * alpha[c] * 0.5 * (ud[c] + ud[c + sd]) * A;
-          F[0] = rho[cw] * alpha[cw] * 0.5 * (ud[cw] + ud[c]) * A;
-          Dc[1] = mu * alpha[c] * A / b.h[e];
-          Dc[0] = mu * alpha[cw] * A / b.h[e];
-        } else {
-          const std::vector<double> &ue = u[e];
-          const double ahi = 0.25 * (alpha[c] + alpha[cw] + alpha[c + se] + alpha[cw + se]);
-          const double alo = 0.25 * (alpha[c] + alpha[cw] + alpha[c - se] + alpha[cw - se]);
-          const std::vector<double> &re = rho_face[e];
-          const double rhi = 0.5 * (re[c + se] + re[cw + se]), rlo = 0.5 * (re[c] + re[cw]);
-          F[1] = rhi * ahi * 0.5 * (ue[c + se] + ue[cw + se]) * A;
-          F[0] = rlo * alo * 0.5 * (ue[c] + ue[cw]) * A;
-          Dc[1] = mu * ahi * A / b.h[e];
-          Dc[0] = mu * alo * A / b.h[e];
-        }
-        net += F[1] - F[0];
-        if (settings.second_order) {
-          const double up1 = F[1] > 0 ? ud[c] : ud[c + se];
-          const double hi1 = F[1] > 0 ? tvd_face(ud[c - se], ud[c], ud[c + se])
-                                      : tvd_face(ud[c + 2 * se], ud[c + se], ud[c]);
-          const double up0 = F[0] > 0 ? ud[c - se] : ud[c];
-          const double hi0 = F[0] > 0 ? tvd_face(ud[c - 2 * se], ud[c - se], ud[c])
-                                      : tvd_face(ud[c + se], ud[c], ud[c - se]);
-          deferred -= F[1] * (hi1 - up1) - F[0] * (hi0 - up0);
-        }
-        for (int s = 0; s < 2; s++) {
-          double a = Dc[s] + (s == 1 ? std::max(-F[1], 0.0) : std::max(F[0], 0.0));
-          sum_an += a;
-          const std::size_t nb = s == 1 ? c + se : c - se;
-          const int gl = b.lo[e] + ijk[e] + (s == 1 ? 1 : -1);    // global index of neighbour
-          if (!b.periodic[e]) {
+    int hi[3] = {b.n[0], b.n[1], b.n[2]};
+    hi[d] = b.face_end(d);    // the face slots that can be solved
+    for (int k = 0; k < hi[2]; k++)
+      for (int j = 0; j < hi[1]; j++)
+        for (int i = 0; i < hi[0]; i++) {
+          const std::size_t c = b.idx(i, j, k);
+          if (!solved[d][c]) continue;
+          const int ijk[3] = {i, j, k};
+          const std::size_t cw = c - sd;
+          double sum_an = 0.0, net = 0.0, diag_fold = 0.0, b_fixed = 0.0, deferred = 0.0;
+          for (int e = 0; e < b.dim; e++) {
+            const int se = b.stride[e];
+            const double A = V / b.h[e], diffusion = mu * A / b.h[e];
+            double F[2], Dc[2];
             if (e == d) {
-              if (gl == 0 || gl == b.nglobal[e]) {
-                if (!solved[d][nb]) {    // fixed boundary face (wall, inlet): known value
-                  b_fixed += a * ud[nb];
+              F[1] = rho[c] * alpha[c] * 0.5 * (ud[c] + ud[c + sd]) * A;
+              F[0] = rho[cw] * alpha[cw] * 0.5 * (ud[cw] + ud[c]) * A;
+              Dc[1] = alpha[c] * diffusion;
+              Dc[0] = alpha[cw] * diffusion;
+            } else {
+              const std::vector<double> &ue = u[e];
+              const double ahi = 0.25 * (alpha[c] + alpha[cw] + alpha[c + se] + alpha[cw + se]);
+              const double alo = 0.25 * (alpha[c] + alpha[cw] + alpha[c - se] + alpha[cw - se]);
+              const std::vector<double> &re = rho_face[e];
+              const double rhi = 0.5 * (re[c + se] + re[cw + se]), rlo = 0.5 * (re[c] + re[cw]);
+              F[1] = rhi * ahi * 0.5 * (ue[c + se] + ue[cw + se]) * A;
+              F[0] = rlo * alo * 0.5 * (ue[c] + ue[cw]) * A;
+              Dc[1] = ahi * diffusion;
+              Dc[0] = alo * diffusion;
+            }
+            net += F[1] - F[0];
+            if (settings.second_order) {
+              const double up1 = F[1] > 0 ? ud[c] : ud[c + se];
+              const double hi1 = F[1] > 0 ? tvd_face(ud[c - se], ud[c], ud[c + se])
+                                          : tvd_face(ud[c + 2 * se], ud[c + se], ud[c]);
+              const double up0 = F[0] > 0 ? ud[c - se] : ud[c];
+              const double hi0 = F[0] > 0 ? tvd_face(ud[c - 2 * se], ud[c - se], ud[c])
+                                          : tvd_face(ud[c + se], ud[c], ud[c - se]);
+              deferred -= F[1] * (hi1 - up1) - F[0] * (hi0 - up0);
+            }
+            for (int s = 0; s < 2; s++) {
+              double a = Dc[s] + (s == 1 ? std::max(-F[1], 0.0) : std::max(F[0], 0.0));
+              sum_an += a;
+              const std::size_t nb = s == 1 ? c + se : c - se;
+              const int gl = b.lo[e] + ijk[e] + (s == 1 ? 1 : -1);    // global index of neighbour
+              if (!b.periodic[e]) {
+                if (e == d) {
+                  if (gl == 0 || gl == b.nglobal[e]) {
+                    if (!solved[d][nb]) {    // fixed boundary face (wall, inlet): known value
+                      b_fixed += a * ud[nb];
+                      a = 0.0;
+                    }
+                  } else if (gl < 0 ||
+                             gl > b.nglobal[e]) {    // beyond an outlet face: zero gradient
+                    diag_fold -= a;
+                    a = 0.0;
+                  }
+                } else if (gl < 0 || gl >= b.nglobal[e]) {
+                  // tangential ghost beyond a face: no-slip wall / inlet mirror (-u), outlet (+u)
+                  const Bc t = bc[face_id(e, gl < 0 ? 0 : 1)].type;
+                  diag_fold += (t == Bc::outlet) ? -a : a;
                   a = 0.0;
                 }
-              } else if (gl < 0 || gl > b.nglobal[e]) {    // beyond an outlet face: zero gradient
-                diag_fold -= a;
-                a = 0.0;
               }
-            } else if (gl < 0 || gl >= b.nglobal[e]) {
-              // tangential ghost beyond a face: no-slip wall / inlet mirror (-u), outlet (+u)
-              const Bc t = bc[face_id(e, gl < 0 ? 0 : 1)].type;
-              diag_fold += (t == Bc::outlet) ? -a : a;
-              a = 0.0;
+              m.an[2 * e + s][c] = a;
             }
           }
-          m.an[2 * e + s][c] = a;
+          const double a0 = rho_face[d][c] * alpha_face[d][c] * V / dt;
+          const double ap = sum_an + std::max(a0 + net, 0.0) + drag_k[d][c] + diag_fold;
+          const double bsrc = rho_face_old[d][c] * alpha_face_old[d][c] * V * u_old[d][c] / dt +
+              alpha_face[d][c] * (p[cw] - p[c]) * V / b.h[d] +
+              alpha_face[d][c] * rho_face[d][c] * gas.gravity[d] * V + drag_s[d][c] + deferred +
+              b_fixed;
+          double nbsum = 0.0, nbabs = 0.0;
+          for (int e = 0; e < b.dim; e++) {
+            const int se = b.stride[e];
+            nbsum += m.an[2 * e][c] * ud[c - se] + m.an[2 * e + 1][c] * ud[c + se];
+            nbabs +=
+                std::fabs(m.an[2 * e][c] * ud[c - se]) + std::fabs(m.an[2 * e + 1][c] * ud[c + se]);
+          }
+          res += std::fabs(bsrc + nbsum - ap * ud[c]);
+          ref += std::fabs(ap * ud[c]) + std::fabs(bsrc) + nbabs;
+          m.ap[c] = ap / relax;
+          m.rhs[c] = bsrc + (1.0 - relax) / relax * ap * ud[c];
+          double an_sum = 0.0;
+          for (int e = 0; e < b.dim; e++) an_sum += m.an[2 * e][c] + m.an[2 * e + 1][c];
+          const double denom = std::max(m.ap[c] - an_sum, 1e-12 * m.ap[c]);
+          dcoef[d][c] = alpha_face[d][c] * (V / b.h[d]) / denom;    // SIMPLEC
         }
-      }
-      const double a0 = rho_face[d][c] * alpha_face[d][c] * V / dt;
-      const double ap = sum_an + std::max(a0 + net, 0.0) + drag_k[d][c] + diag_fold;
-      const double bsrc = rho_face_old[d][c] * alpha_face_old[d][c] * V * u_old[d][c] / dt +
-          alpha_face[d][c] * (p[cw] - p[c]) * V / b.h[d] +
-          alpha_face[d][c] * rho_face[d][c] * gas.gravity[d] * V + drag_s[d][c] + deferred +
-          b_fixed;
-      double nbsum = 0.0, nbabs = 0.0;
-      for (int e = 0; e < b.dim; e++) {
-        const int se = b.stride[e];
-        nbsum += m.an[2 * e][c] * ud[c - se] + m.an[2 * e + 1][c] * ud[c + se];
-        nbabs +=
-            std::fabs(m.an[2 * e][c] * ud[c - se]) + std::fabs(m.an[2 * e + 1][c] * ud[c + se]);
-      }
-      res += std::fabs(bsrc + nbsum - ap * ud[c]);
-      ref += std::fabs(ap * ud[c]) + std::fabs(bsrc) + nbabs;
-      m.ap[c] = ap / relax;
-      m.rhs[c] = bsrc + (1.0 - relax) / relax * ap * ud[c];
-      double an_sum = 0.0;
-      for (int e = 0; e < b.dim; e++) an_sum += m.an[2 * e][c] + m.an[2 * e + 1][c];
-      const double denom = std::max(m.ap[c] - an_sum, 1e-12 * m.ap[c]);
-      dcoef[d][c] = alpha_face[d][c] * (V / b.h[d]) / denom;    // SIMPLEC
-    }
     return res;
   }
 
@@ -987,51 +984,45 @@ namespace fvm {
     double *dc[3] = {dcoef[0].data(), dcoef[1].data(), dcoef[2].data()};
     ex.fill_halo(b, dc, b.dim);
     double imb_sum = 0.0, ref = 0.0;
-    for (std::size_t c = 0; c < b.size; c++) {
-      if (!owned_cells[c]) continue;
-      // time derivative of the cell's gas mass alpha rho V
-      double m = variable_density ? V * (alpha[c] * rho[c] - alpha_old[c] * rho_old[c]) / dt
-                                  : gas.rho * V * (alpha[c] - alpha_old[c]) / dt;
-      ref += std::fabs(m);
-      double diag = 0.0;
-      for (int e = 0; e < b.dim; e++) {
-        const int se = b.stride[e];
-        const double A = V / b.h[e];
-        const std::size_t flo = c, fhi = c + se;
-        const double Fhi = rho_face[e][fhi] * alpha_face[e][fhi] * u[e][fhi] * A;
-        const double Flo = rho_face[e][flo] * alpha_face[e][flo] * u[e][flo] * A;
-        m += Fhi - Flo;
-        ref += 0.5 * (std::fabs(Fhi) + std::fabs(Flo));
-        for (int s = 0; s < 2; s++) {
-          const std::size_t f = s == 1 ? fhi : flo;
-          // a face whose velocity can change: solved here or on the neighbouring rank
-          int ijk_e;
-          {
-            std::size_t r = c;
-            int k = static_cast<int>(r / b.stride[2]) - b.g[2];
-            r %= b.stride[2];
-            int j = static_cast<int>(r / b.stride[1]) - b.g[1];
-            int i = static_cast<int>(r % b.stride[1]) - b.g[0];
-            const int ijk[3] = {i, j, k};
-            ijk_e = ijk[e];
+    for (int k = 0; k < b.n[2]; k++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t c = b.idx(i, j, k);
+          const int ijk[3] = {i, j, k};
+          // time derivative of the cell's gas mass alpha rho V
+          double m = variable_density ? V * (alpha[c] * rho[c] - alpha_old[c] * rho_old[c]) / dt
+                                      : gas.rho * V * (alpha[c] - alpha_old[c]) / dt;
+          ref += std::fabs(m);
+          double diag = 0.0;
+          for (int e = 0; e < b.dim; e++) {
+            const int se = b.stride[e];
+            const double A = V / b.h[e];
+            const std::size_t flo = c, fhi = c + se;
+            const double Fhi = rho_face[e][fhi] * alpha_face[e][fhi] * u[e][fhi] * A;
+            const double Flo = rho_face[e][flo] * alpha_face[e][flo] * u[e][flo] * A;
+            m += Fhi - Flo;
+            ref += 0.5 * (std::fabs(Fhi) + std::fabs(Flo));
+            for (int s = 0; s < 2; s++) {
+              const std::size_t f = s == 1 ? fhi : flo;
+              // a face whose velocity can change: solved here or on the neighbouring rank
+              const int ijk_e = ijk[e];
+              const int gf = b.lo[e] + ijk_e + s;
+              double a = 0.0;
+              if (face_active(e, gf)) a = rho_face[e][f] * alpha_face[e][f] * A * dcoef[e][f];
+              const int gc = b.lo[e] + ijk_e + (s == 1 ? 1 : -1);
+              if (!b.periodic[e] && (gc < 0 || gc >= b.nglobal[e])) {
+                diag += 2.0 * a;    // outlet: p' = 0 on the boundary face (ghost = -p')
+                a = 0.0;
+              } else {
+                diag += a;
+              }
+              pc.an[2 * e + s][c] = a;
+            }
           }
-          const int gf = b.lo[e] + ijk_e + s;
-          double a = 0.0;
-          if (face_active(e, gf)) a = rho_face[e][f] * alpha_face[e][f] * A * dcoef[e][f];
-          const int gc = b.lo[e] + ijk_e + (s == 1 ? 1 : -1);
-          if (!b.periodic[e] && (gc < 0 || gc >= b.nglobal[e])) {
-            diag += 2.0 * a;    // outlet: p' = 0 on the boundary face (ghost = -p')
-            a = 0.0;
-          } else {
-            diag += a;
-          }
-          pc.an[2 * e + s][c] = a;
+          pc.ap[c] = diag > 0 ? diag : 1.0;
+          pc.rhs[c] = -m;
+          imb_sum += std::fabs(m);
         }
-      }
-      pc.ap[c] = diag > 0 ? diag : 1.0;
-      pc.rhs[c] = -m;
-      imb_sum += std::fabs(m);
-    }
     // the gas inventory (for the reference below) in the same reduction
     double sums[4] = {imb_sum, ref, 0.0, local_gas_mass()};
     for (std::size_t c = 0; c < b.size; c++)
