@@ -53,22 +53,12 @@ void compare(const std::string &name, const std::string &procs,
              const std::string &script = run_script, double warm = 290.5)
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
-  const std::string dir = scratch_dir("fvm_heat_ranks_" + name);
-  const std::string data = dir + "/bed.data";
-  {
-    auto builder = make_lammps(MPI_COMM_SELF);
-    commands(builder.get(), build_scene);
-    if (world_rank() == 0) commands(builder.get(), "write_data " + data);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  const std::string data = scene_data_file("fvm_heat_ranks_" + name, build_scene);
   auto read = [&](const std::string &p) {
     return "units si\ndimension 2\natom_style sdph\natom_modify map array\nboundary f f p\n" + p +
         "read_data " + data + "\n";
   };
-  auto serial = make_lammps(MPI_COMM_SELF);
-  commands(serial.get(), read("") + script);
-  auto parallel = make_lammps(MPI_COMM_WORLD);
-  commands(parallel.get(), read(procs) + script);
+  const auto [serial, parallel] = serial_and_parallel(read("") + script, read(procs) + script);
 
   const auto one = gather_atoms(serial.get(), {"temp"});
   const auto two = gather_atoms(parallel.get(), {"temp"});

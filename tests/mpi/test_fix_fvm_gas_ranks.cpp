@@ -54,22 +54,13 @@ double fix_vector(LAMMPS_NS::LAMMPS *lmp, int i)
 void compare(const std::string &name, const std::string &procs)
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
-  const std::string dir = scratch_dir("fvm_ranks_" + name);
-  const std::string data = dir + "/bed.data";
-  {
-    auto builder = make_lammps(MPI_COMM_SELF);
-    commands(builder.get(), build_scene);
-    if (world_rank() == 0) commands(builder.get(), "write_data " + data);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  const std::string data = scene_data_file("fvm_ranks_" + name, build_scene);
   auto read = [&](const std::string &p) {
     return "units si\ndimension 2\natom_style sdph\natom_modify map array\nboundary p f p\n" + p +
         "read_data " + data + "\n";
   };
-  auto serial = make_lammps(MPI_COMM_SELF);
-  commands(serial.get(), read("") + run_script());
-  auto parallel = make_lammps(MPI_COMM_WORLD);
-  commands(parallel.get(), read(procs) + run_script());
+  const auto [serial, parallel] =
+      serial_and_parallel(read("") + run_script(), read(procs) + run_script());
 
   const std::vector<std::string> f = {"x", "y", "vx", "vy", "theta"};
   const auto one = gather_atoms(serial.get(), f);
@@ -110,11 +101,7 @@ TEST(FixFvmGasRanks, SplitAcrossTheJetMatchesOneRank)
 TEST(FixFvmGasRanks, ThreeDimensionalSplitAlongZMatchesOneRank)
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
-  const std::string dir = scratch_dir("fvm_ranks_3d");
-  const std::string data = dir + "/bed3.data";
-  {
-    auto builder = make_lammps(MPI_COMM_SELF);
-    commands(builder.get(), R"(
+  const std::string data = scene_data_file("fvm_ranks_3d", R"(
 units si
 atom_style sdph
 atom_modify map array
@@ -128,9 +115,6 @@ variable vx atom 0.05*sin(5*id)
 set_sdph all dmean 285e-6 dvar 1e-10 rho 1500 mass 0.0008 theta 1e-4
 velocity all set v_vx 0.0 0
 )");
-    if (world_rank() == 0) commands(builder.get(), "write_data " + data);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
   const std::string run = R"(
 pair_style zero 0.01
 pair_coeff * *
@@ -146,10 +130,8 @@ run 30
     return "units si\natom_style sdph\natom_modify map array\nboundary p p f\n" + p + "read_data " +
         data + "\n";
   };
-  auto serial = make_lammps(MPI_COMM_SELF);
-  commands(serial.get(), read("") + run);
-  auto parallel = make_lammps(MPI_COMM_WORLD);
-  commands(parallel.get(), read("processors 1 1 2\n") + run);
+  const auto [serial, parallel] =
+      serial_and_parallel(read("") + run, read("processors 1 1 2\n") + run);
   const std::vector<std::string> f = {"vx", "vy", "vz"};
   const auto one = gather_atoms(serial.get(), f);
   const auto two = gather_atoms(parallel.get(), f);

@@ -52,19 +52,10 @@ run 6000
 TEST(FixWallPenaltyRanks, OneAndTwoRanksAgree)
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
-  const std::string data = scratch_dir("wall_ranks") + "/spheres.data";
-  {
-    auto builder = make_lammps(MPI_COMM_SELF);
-    commands(builder.get(), build_script);
-    if (world_rank() == 0) commands(builder.get(), "write_data " + data);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  const std::string data = scene_data_file("wall_ranks", build_script, "spheres.data");
   const std::string read =
       "units si\natom_style sphere\natom_modify map array\nboundary f f f\nread_data " + data;
-  auto serial = make_lammps(MPI_COMM_SELF);
-  auto parallel = make_lammps(MPI_COMM_WORLD);
-  commands(serial.get(), read);
-  commands(parallel.get(), read);
+  const auto [serial, parallel] = serial_and_parallel(read, read);
   const auto start = gather_atoms(parallel.get(), {"x"});
   commands(serial.get(), run_script);
   commands(parallel.get(), run_script);

@@ -70,20 +70,13 @@ timestep 2e-5
 void compare_one_and_two_ranks(int dimension, bool newton)
 {
   const std::string name = "pair_sdph_" + std::to_string(dimension) + (newton ? "on" : "off");
-  const std::string data = scratch_dir(name) + "/bed.data";
-  if (world_rank() == 0) {
-    auto builder = make_lammps(MPI_COMM_SELF);
-    commands(builder.get(), build_script(dimension));
-    commands(builder.get(), "write_data " + data);
-  }
-  MPI_Barrier(MPI_COMM_WORLD);
+  const std::string data = scene_data_file(name, build_script(dimension), "bed.data");
   const std::string read = std::string("units si\natom_style sdph\natom_modify map array\n") +
       (dimension == 2 ? "dimension 2\n" : "") + "newton " + (newton ? "on" : "off") +
       "\nread_data " + data + "\n";
-  auto serial = make_lammps(MPI_COMM_SELF);
-  commands(serial.get(), read + run_script(dimension, newton) + "run 100");
-  auto parallel = make_lammps(MPI_COMM_WORLD);
-  commands(parallel.get(), read + run_script(dimension, newton) + "run 0");
+  const auto [serial, parallel] =
+      serial_and_parallel(read + run_script(dimension, newton) + "run 100",
+                          read + run_script(dimension, newton) + "run 0");
   std::set<long> owned_before;
   for (int i = 0; i < parallel->atom->nlocal; i++) owned_before.insert(parallel->atom->tag[i]);
   commands(parallel.get(), "run 100");

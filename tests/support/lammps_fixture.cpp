@@ -129,6 +129,29 @@ int world_size()
   return size;
 }
 
+std::string scene_data_file(const std::string &name, const std::string &build,
+                            const std::string &file)
+{
+  const std::string path = scratch_dir(name) + "/" + file;
+  if (world_rank() == 0) {
+    auto builder = make_lammps(MPI_COMM_SELF);
+    commands(builder.get(), build);
+    commands(builder.get(), "write_data " + path);
+  }
+  MPI_Barrier(MPI_COMM_WORLD);
+  return path;
+}
+
+std::pair<Lammps, Lammps> serial_and_parallel(const std::string &serial_script,
+                                              const std::string &parallel_script)
+{
+  auto serial = make_lammps(MPI_COMM_SELF);
+  commands(serial.get(), serial_script);
+  auto parallel = make_lammps(MPI_COMM_WORLD);
+  commands(parallel.get(), parallel_script);
+  return {std::move(serial), std::move(parallel)};
+}
+
 std::pair<Lammps, Lammps> unbroken_and_restarted(const std::string &scene, const std::string &setup,
                                                  int steps, int split,
                                                  const std::string &restart_file,

@@ -51,6 +51,17 @@ std::pair<Lammps, Lammps> unbroken_and_restarted(const std::string &scene, const
 void expect_same_atoms(LAMMPS_NS::LAMMPS *a, LAMMPS_NS::LAMMPS *b,
                        const std::vector<std::string> &properties, double rel, double floor);
 
+// Builds a scene with the input lines `build` on one rank, writes it to `file` in a fresh
+// scratch directory named `name` (rank 0 writes, all ranks wait) and returns the path: the
+// one starting point of a comparison between rank counts.
+std::string scene_data_file(const std::string &name, const std::string &build,
+                            const std::string &file = "scene.data");
+
+// Runs `serial_script` on one rank (every rank its own copy, on MPI_COMM_SELF) and
+// `parallel_script` on all ranks of MPI_COMM_WORLD.  Returns {serial, parallel}.
+std::pair<Lammps, Lammps> serial_and_parallel(const std::string &serial_script,
+                                              const std::string &parallel_script);
+
 // Rank and size of MPI_COMM_WORLD.
 int world_rank();
 int world_size();
