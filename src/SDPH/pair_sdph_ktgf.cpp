@@ -572,6 +572,8 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
 
+  std::vector<double> sin_friction(atom->ntypes + 1, 0.0);
+  for (int t = 1; t <= atom->ntypes; t++) sin_friction[t] = std::sin(friction_angle[t]);
   for (int i = 0; i < nlocal; i++) {
     const int itype = type[i];
     const sdph::SolidsMaterial m = material(itype);
@@ -587,8 +589,9 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
     // Schaeffer frictional viscosity on the packing pressure (PHYSICS.md 3, T1-29)
     double mu_fr = 0.0;
     if (closures.friction && s.packing_pressure > 0.0)
-      mu_fr = sdph::schaeffer_viscosity(s.packing_pressure, m.friction_angle,
-                                        sdph::deviatoric_second_invariant(D), closures.mu_fr_max);
+      mu_fr = sdph::schaeffer_viscosity_from_sine(s.packing_pressure, sin_friction[itype],
+                                                  sdph::deviatoric_second_invariant(D),
+                                                  closures.mu_fr_max);
     const double mu = s.shear_viscosity + mu_fr;
 
     // sigma = -p I + alpha mu (grad v + grad v^T) + alpha (lambda - 2/3 mu) div v I  (T1-6)

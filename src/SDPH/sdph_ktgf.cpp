@@ -157,8 +157,14 @@ double deviatoric_second_invariant(const double D[3][3])
 
 double schaeffer_viscosity(double p_fr, double friction_angle, double i2d, double mu_max)
 {
+  return schaeffer_viscosity_from_sine(p_fr, std::sin(friction_angle), i2d, mu_max);
+}
+
+double schaeffer_viscosity_from_sine(double p_fr, double sin_friction_angle, double i2d,
+                                     double mu_max)
+{
   if (p_fr <= 0.0) return 0.0;
-  const double numerator = p_fr * std::sin(friction_angle);
+  const double numerator = p_fr * sin_friction_angle;
   // mu = numerator / (2 sqrt(I2D)) >= mu_max  <=>  numerator^2 >= 4 mu_max^2 I2D
   if (numerator * numerator >= 4.0 * mu_max * mu_max * i2d) return mu_max;
   return numerator / (2.0 * std::sqrt(i2d));

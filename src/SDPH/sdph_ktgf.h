@@ -67,6 +67,9 @@ double deviatoric_second_invariant(const double strain_rate[3][3]);
 // Schaeffer: mu_fr = p_fr sin(phi) / (2 sqrt(I_2D)), capped at mu_max        (T1-29)
 // (the cap is also the value for a bed at rest, I_2D -> 0).
 double schaeffer_viscosity(double p_fr, double friction_angle, double i2d, double mu_max);
+// The same with sin(phi) given (a pair style evaluates it once per type, not per particle).
+double schaeffer_viscosity_from_sine(double p_fr, double sin_friction_angle, double i2d,
+                                     double mu_max);
 
 // ---- everything a particle needs, from its state --------------------------------------
 
