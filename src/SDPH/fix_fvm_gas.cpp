@@ -126,18 +126,19 @@ class MpiExchange : public sdph::fvm::Exchange {
   }
 };
 
-struct ParticleCoupling {
+}    // namespace
+
+// one coupled particle in a coupling pass (couple)
+struct FixFVMGas::ParticleCoupling {
   int i;
-  sdph::fvm::Stencil3 cell, face[3];
   double vs;          // solids volume (per unit depth in 2-D)
   double k;           // drag coefficient after partial elimination [kg/s]
   double beta;        // beta_gs at the particle [kg/m3/s]
   double vstar[3];    // velocity predicted without drag
   // gas state at the particle, for the drag and the heat exchange
   double alpha_g, slip, rho_g;
+  sdph::fvm::ParticleStencils st;    // its generic form (3-D) in pcs_generic
 };
-
-}    // namespace
 
 /* ---------------------------------------------------------------------- */
 
@@ -471,10 +472,17 @@ double *FixFVMGas::particle_temp() const
   return atom->dvector[index];
 }
 
-double FixFVMGas::particle_diameter(int i) const
+// The atom style is looked up once per pass (sdph_dmean), not once per atom: the
+// dynamic_cast showed in the profile of the coupling loops.
+const double *FixFVMGas::sdph_dmean() const
 {
-  if (mode == Mode::dem) return 2.0 * atom->radius[i];
-  return dynamic_cast<AtomVecSDPH *>(atom->avec)->dmean[i];
+  if (mode == Mode::dem) return nullptr;
+  return dynamic_cast<AtomVecSDPH *>(atom->avec)->dmean;
+}
+
+double FixFVMGas::particle_diameter(int i, const double *dmean) const
+{
+  return dmean ? dmean[i] : 2.0 * atom->radius[i];
 }
 
 void FixFVMGas::create_grid()
@@ -733,45 +741,43 @@ void FixFVMGas::couple(bool allow_solve)
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
 
-  std::vector<ParticleCoupling> pcs;
-  pcs.reserve(nlocal);
+  const double *dmean = sdph_dmean();
+
+  // 1. the particles' stencils, and the solids volume fraction at the cells.  The buffer pcs
+  // only grows: its first npc entries are this pass's.
+  if (pcs.size() < static_cast<std::size_t>(nlocal)) {
+    pcs.resize(nlocal);
+    pcs_generic.resize(nlocal);
+  }
+  std::size_t npc = 0;
+  const double vcell = b.cell_volume();
+  std::fill(work_s.begin(), work_s.end(), 0.0);
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    ParticleCoupling &pc = pcs.emplace_back();    // filled in place: it is large
+    ParticleCoupling &pc = pcs[npc++];
     pc.i = i;
-    if (!sdph::fvm::make_stencils(s, x[i], kernel, pc.cell, pc.face, floor_layer))
+    if (!sdph::fvm::make_particle_stencils(s, x[i], kernel, pc.st, pcs_generic[npc - 1],
+                                           floor_layer))
       error->one(FLERR,
                  "fix fvm/gas: atom {} at ({} {} {}) lies outside the grid cells its rank "
                  "stores",
                  atom->tag[i], x[i][0], x[i][1], x[i][2]);
     pc.vs = rmass[i] / particle_rho_s(i, rho_s_type);
+    sdph::fvm::deposit_cell(b, pc.st, pc.vs / vcell, work_s);
   }
-
-  // 1. solids volume fraction at the cells
-  const double vcell = b.cell_volume();
-  auto deposit_fraction = [&](int grid, std::vector<double> &target) {
-    std::fill(work_s.begin(), work_s.end(), 0.0);
-    for (const auto &pc : pcs)
-      sdph::fvm::deposit(b, grid < 0 ? pc.cell : pc.face[grid], pc.vs / vcell, work_s);
-    exchange->add_halo(b, work_s.data());
-    int clamped = 0;
-    const int hi0 = grid == 0 ? b.face_end(0) : b.n[0];
-    const int hi1 = grid == 1 ? b.face_end(1) : b.n[1];
-    const int hi2 = grid == 2 ? b.face_end(2) : b.n[2];
-    for (int k = 0; k < hi2; k++)
-      for (int j = 0; j < hi1; j++)
-        for (int i = 0; i < hi0; i++) {
-          const std::size_t c = b.idx(i, j, k);
-          double a = 1.0 - work_s[c];
-          if (a < alpha_min) {
-            a = alpha_min;
-            clamped++;
-          }
-          target[c] = a;
+  exchange->add_halo(b, work_s.data());
+  int clamped = 0;
+  for (int k = 0; k < b.n[2]; k++)
+    for (int j = 0; j < b.n[1]; j++)
+      for (int i = 0; i < b.n[0]; i++) {
+        const std::size_t c = b.idx(i, j, k);
+        double a = 1.0 - work_s[c];
+        if (a < alpha_min) {
+          a = alpha_min;
+          clamped++;
         }
-    return clamped;
-  };
-  int clamped = deposit_fraction(-1, s.alpha);
+        s.alpha[c] = a;
+      }
   s.update_ghosts();
   // face fractions: the mean of the two cells (a deposit straight onto the faces would pile
   // the solids of the half cell next to a wall or inlet onto the first interior face)
@@ -795,31 +801,62 @@ void FixFVMGas::couple(bool allow_solve)
   nclamped = 0;
   MPI_Allreduce(&clamped, &nclamped, 1, MPI_INT, MPI_SUM, world);
 
-  // 2. drag coefficient per particle, partially eliminated over the particle step
+  // 2. drag coefficient per particle, partially eliminated over the particle step; on gas
+  // steps deposited onto the faces here (drag_k and drag_s for the gas solve in 3.)
   sdph::GasTransport tr;
   tr.rho_g = rho_g;
   tr.mu_g = mu_g;
   const auto &uref = use_old ? s.u_old : s.u;
-  for (auto &pc : pcs) {
+  const bool deposit_drag = gas_step && two_way;
+  if (gas_step)
+    for (int d = 0; d < dim; d++) {
+      std::fill(s.drag_k[d].begin(), s.drag_k[d].end(), 0.0);
+      std::fill(s.drag_s[d].begin(), s.drag_s[d].end(), 0.0);
+    }
+  // Separate loops over the particles (gas state, drag closure, partial elimination, deposit):
+  // each body is short enough for the processor to overlap the latency chains (interpolation
+  // sums, square root, divisions) of consecutive particles, which one fused loop with the
+  // closure's pow and atan calls and the deposit in the middle does not allow (measured on
+  // examples/bubble-orifice: the whole coupling pass about 10 % faster split than fused).
+  for (std::size_t n = 0; n < npc; n++) {
+    ParticleCoupling &pc = pcs[n];
     const int i = pc.i;
-    pc.alpha_g = std::min(sdph::fvm::interpolate(b, pc.cell, s.alpha), 1.0);
-    const double as = std::max(1.0 - pc.alpha_g, 1e-12);
+    pc.alpha_g = std::min(sdph::fvm::interpolate_cell(b, pc.st, s.alpha), 1.0);
+    double ug[3];
+    sdph::fvm::interpolate_faces(b, pc.st, uref, ug);
     double slip2 = 0.0;
     for (int d = 0; d < dim; d++) {
-      const double dv = sdph::fvm::interpolate(b, pc.face[d], uref[d]) - v[i][d];
+      const double dv = ug[d] - v[i][d];
       slip2 += dv * dv;
     }
     pc.slip = std::sqrt(slip2);
-    const double dmean = particle_diameter(i);
+    pc.rho_g = ideal_gas ? sdph::fvm::interpolate_cell(b, pc.st, s.rho) : rho_g;
+  }
+  for (std::size_t n = 0; n < npc; n++) {
+    ParticleCoupling &pc = pcs[n];
+    const int i = pc.i;
+    const double as = std::max(1.0 - pc.alpha_g, 1e-12);
+    const double di = particle_diameter(i, dmean);
     const double dvar = mode == Mode::sdph ? avec->dvar[i] : 0.0;
-    if (dmean <= 0.0) error->one(FLERR, "fix fvm/gas: atom {} has dmean <= 0", atom->tag[i]);
-    pc.rho_g = ideal_gas ? sdph::fvm::interpolate(b, pc.cell, s.rho) : rho_g;
+    if (di <= 0.0) error->one(FLERR, "fix fvm/gas: atom {} has dmean <= 0", atom->tag[i]);
     tr.rho_g = pc.rho_g;
-    pc.beta = sdph::beta_group(as, dmean, dvar, pc.slip, dim, tr);
+    pc.beta = sdph::beta_group(as, di, dvar, pc.slip, dim, tr);
+  }
+  for (std::size_t n = 0; n < npc; n++) {
+    ParticleCoupling &pc = pcs[n];
+    const int i = pc.i;
+    const double as = std::max(1.0 - pc.alpha_g, 1e-12);
     const double kfull = pc.beta * pc.vs / as;
     pc.k = kfull / (1.0 + kfull * dt / rmass[i]);
-    for (int d = 0; d < 3; d++) pc.vstar[d] = v[i][d] + dt * f[i][d] / rmass[i];
+    for (int d = 0; d < dim; d++) pc.vstar[d] = v[i][d] + dt * f[i][d] / rmass[i];
   }
+  if (deposit_drag)
+    for (std::size_t n = 0; n < npc; n++) {
+      const ParticleCoupling &pc = pcs[n];
+      double ks[3];
+      for (int d = 0; d < dim; d++) ks[d] = pc.k * pc.vstar[d];
+      sdph::fvm::deposit_faces(b, pc.st, pc.k, s.drag_k, ks, s.drag_s);
+    }
 
   // 2b. gas-solids heat (energy yes): Q = G (T_g - T_s) [W] into particle i, with
   // G = h_gs V_s / alpha_s (T1-18/19), T_g taken cell by cell over the particle's stencil.
@@ -835,20 +872,20 @@ void FixFVMGas::couple(bool allow_solve)
   double *temp = energy_eq ? particle_temp() : nullptr;
   if (energy_eq) {
     const double pr = sdph::prandtl_number(cp_g, mu_g, k_g);
-    heat_now.resize(pcs.size());
-    std::vector<double> conductance(pcs.size());
+    heat_now.resize(npc);
+    std::vector<double> conductance(npc);
     std::fill(work_s.begin(), work_s.end(), 0.0);
-    for (std::size_t n = 0; n < pcs.size(); n++) {
+    for (std::size_t n = 0; n < npc; n++) {
       const auto &pc = pcs[n];
       const int i = pc.i;
       const double ag = pc.alpha_g;
-      const double d = particle_diameter(i);
+      const double d = particle_diameter(i, dmean);
       const double re = pc.rho_g * d * pc.slip / mu_g;
       const double nu = sdph::gunn_nusselt(ag, re, pr);
       // h_gs V_s / alpha_s = 6 k_g alpha_g Nu V_s / d^2 (no 1/alpha_s singularity)
       conductance[n] = 6.0 * k_g * ag * nu * pc.vs / (d * d);
       if (heat_groupbit && !(atom->mask[i] & heat_groupbit)) conductance[n] = 0.0;
-      sdph::fvm::deposit(b, pc.cell, conductance[n], work_s);
+      sdph::fvm::deposit_cell(b, pc.st, conductance[n], work_s);
     }
     exchange->add_halo(b, work_s.data());
     for (int k = 0; k < b.n[2]; k++)
@@ -862,24 +899,16 @@ void FixFVMGas::couple(bool allow_solve)
     // heat according to its own temperature (a cell at the solids temperature gives none,
     // which keeps T_g bounded next to a hot jet); r_c = (1 - exp(-x_c)) / x_c
     std::vector<double> &pend = energy_eq->pending;
-    for (std::size_t n = 0; n < pcs.size(); n++) {
-      const auto &st = pcs[n].cell;
+    for (std::size_t n = 0; n < npc; n++) {
       const int i = pcs[n].i;
       double q = 0.0;
-      for (int k = 0; k < st.ax[2].count; k++)
-        for (int j = 0; j < st.ax[1].count; j++) {
-          const double wjk = st.ax[2].w[k] * st.ax[1].w[j];
-          const std::size_t base = b.idx(st.ax[0].first, st.ax[1].first + j, st.ax[2].first + k);
-          for (int m = 0; m < st.ax[0].count; m++) {
-            const std::size_t c = base + m;
-            const double x = dt * nevery * work_s[c];
-            const double relax = x > 1e-6 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
-            const double qc =
-                wjk * st.ax[0].w[m] * conductance[n] * relax * (energy_eq->T[c] - temp[i]);
-            q += qc;
-            if (allow_solve) pend[c] -= 0.5 * dt * qc;
-          }
-        }
+      sdph::fvm::for_each_cell_node(b, pcs[n].st, [&](std::size_t c, double w) {
+        const double x = dt * nevery * work_s[c];
+        const double relax = x > 1e-6 ? -std::expm1(-x) / x : 1.0 - 0.5 * x;
+        const double qc = w * conductance[n] * relax * (energy_eq->T[c] - temp[i]);
+        q += qc;
+        if (allow_solve) pend[c] -= 0.5 * dt * qc;
+      });
       heat_now[n] = q;
       if (!std::isfinite(q))
         error->one(FLERR, "fix fvm/gas: non-finite gas-solids heat on atom {} at step {}",
@@ -887,9 +916,9 @@ void FixFVMGas::couple(bool allow_solve)
     }
     if (allow_solve) {
       // the previous step's half, spread with the particle's weights
-      for (std::size_t n = 0; n < pcs.size(); n++) {
+      for (std::size_t n = 0; n < npc; n++) {
         const double e = 0.5 * dt * (stored[pcs[n].i][4] + heat_now[n]);
-        sdph::fvm::deposit(b, pcs[n].cell, -0.5 * dt * stored[pcs[n].i][4], pend);
+        sdph::fvm::deposit_cell(b, pcs[n].st, -0.5 * dt * stored[pcs[n].i][4], pend);
         heat_to_solids += e;
       }
       exchange->add_halo(b, pend.data());
@@ -904,18 +933,11 @@ void FixFVMGas::couple(bool allow_solve)
       // ideal gas: the density of the current T_g (one gas step behind the energy equation)
       if (ideal_gas) energy_eq->set_ideal_density(s, p_ref, molar_mass);
     }
-    for (int d = 0; d < dim; d++) {
-      std::fill(s.drag_k[d].begin(), s.drag_k[d].end(), 0.0);
-      std::fill(s.drag_s[d].begin(), s.drag_s[d].end(), 0.0);
-      if (two_way) {
-        for (const auto &pc : pcs) {
-          sdph::fvm::deposit(b, pc.face[d], pc.k, s.drag_k[d]);
-          sdph::fvm::deposit(b, pc.face[d], pc.k * pc.vstar[d], s.drag_s[d]);
-        }
+    if (two_way)    // the drag deposited in 2.
+      for (int d = 0; d < dim; d++) {
         exchange->add_halo(b, s.drag_k[d].data());
         exchange->add_halo(b, s.drag_s[d].data());
       }
-    }
     const sdph::fvm::StepReport r = s.step(dt * nevery);
     mass_in_total += r.mass_in;
     mass_out_total += r.mass_out;
@@ -977,23 +999,14 @@ void FixFVMGas::couple(bool allow_solve)
   // pressure-force weights: the mean of the two cells' weights at each face (consistent
   // with the face fractions above, so that the pressure forces on gas and solids sum to
   // -grad P over the box)
-  auto pressure_weights = [&](const sdph::fvm::AxisWeights &a) {
-    sdph::fvm::AxisWeights w;
-    w.first = a.first;
-    w.count = a.count + 1;
-    for (int k = 0; k < w.count; k++)
-      w.w[k] = 0.5 * ((k > 0 ? a.w[k - 1] : 0.0) + (k < a.count ? a.w[k] : 0.0));
-    return w;
-  };
-  for (const auto &pc : pcs) {
+  for (std::size_t n = 0; n < npc; n++) {
+    const ParticleCoupling &pc = pcs[n];
     const int i = pc.i;
+    double ug[3], gradp[3];
+    sdph::fvm::interpolate_faces(b, pc.st, s.u, ug);
+    sdph::fvm::interpolate_face_means(b, pc.st, gp, gradp);
     for (int d = 0; d < dim; d++) {
-      const double ug = sdph::fvm::interpolate(b, pc.face[d], s.u[d]);
-      const sdph::fvm::AxisWeights wd = pressure_weights(pc.cell.ax[d]);
-      const sdph::fvm::AxisWeights *axes[3] = {&pc.cell.ax[0], &pc.cell.ax[1], &pc.cell.ax[2]};
-      axes[d] = &wd;
-      const double gradp = sdph::fvm::interpolate(b, *axes[0], *axes[1], *axes[2], gp[d]);
-      const double fd = pc.k * (ug - pc.vstar[d]) - pc.vs * gradp;
+      const double fd = pc.k * (ug[d] - pc.vstar[d]) - pc.vs * gradp[d];
       if (!std::isfinite(fd))
         error->one(FLERR, "fix fvm/gas: non-finite coupling force on atom {} at step {}",
                    atom->tag[i], step);
@@ -1011,7 +1024,7 @@ void FixFVMGas::couple(bool allow_solve)
     const double heat_prev = stored[i][4];
     stored[i][4] = 0.0;
     if (energy_eq) {
-      stored[i][4] = heat_now[&pc - pcs.data()];
+      stored[i][4] = heat_now[n];
       if (avec)
         avec->dtemp[i] += stored[i][4] / (rmass[i] * particle_c_s(i, c_s_type));
       else if (allow_solve)    // DEM: corrector of the trapezoidal rule (initial_integrate)
@@ -1420,7 +1433,9 @@ void FixFVMGas::write_vtk()
 
 double FixFVMGas::memory_usage()
 {
-  return static_cast<double>(solver->block.size) * sizeof(double) * 40;
+  return static_cast<double>(solver->block.size) * sizeof(double) * 40 +
+      static_cast<double>(pcs.capacity()) *
+      (sizeof(ParticleCoupling) + sizeof(sdph::fvm::GenericStencils));
 }
 
 /* ----------------------------------------------------------------------

@@ -25,6 +25,7 @@ namespace fvm {
   class GasSolver;
   class GasEnergy;
   class Exchange;
+  struct GenericStencils;
 }    // namespace fvm
 }    // namespace sdph
 
@@ -106,6 +107,12 @@ class FixFVMGas : public Fix {
   double coupling_force[3];
 
   std::vector<double> work_s;    // deposit buffer
+  // per coupled particle: stencils, drag and gas state of one coupling pass; kept from step
+  // to step so that its storage is allocated once
+  struct ParticleCoupling;
+  std::vector<ParticleCoupling> pcs;
+  // their stencils' generic form (3-D; in 2-D only for the outer ghost layers of the block)
+  std::vector<sdph::fvm::GenericStencils> pcs_generic;
 
   // Per atom: the coupling force and the dtheta source applied at step last_force_step.
   // A run's setup at that same step (a second `run`, or after read_restart) re-applies
@@ -141,7 +148,9 @@ class FixFVMGas : public Fix {
   // DEM spheres (energy yes): the temperature is the custom per-atom d_temp of fix
   // property/atom; this fix integrates it (trapezoidal, like fix sdph does temp)
   double *particle_temp() const;
-  double particle_diameter(int i) const;
+  // dmean: the per-atom mean diameters of atom_style sdph, nullptr for DEM spheres
+  double particle_diameter(int i, const double *dmean) const;
+  const double *sdph_dmean() const;
   int energy_keyword(int narg, char **arg, int iarg);
   void create_energy();
   void update_inlet_temperatures(bool constants_only);

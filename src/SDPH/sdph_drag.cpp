@@ -12,18 +12,43 @@ double beta_ergun(double alpha_s, double d, double slip, const GasTransport &gas
       1.75 * alpha_s * gas.rho_g * std::fabs(slip) / d;
 }
 
+namespace {
+  // The parts of the Gidaspow drag that depend on the solids fraction only, computed once for
+  // all the diameters of beta_group's quadrature.
+  struct FractionTerms {
+    double phi;        // gidaspow_switch
+    double voidage;    // alpha_g^-2.65 of Wen-Yu
+    explicit FractionTerms(double alpha_s) :
+        phi(gidaspow_switch(alpha_s)), voidage(std::pow(1.0 - alpha_s, -2.65))
+    {
+    }
+  };
+
+  double wen_yu(double alpha_s, double d, double slip, const GasTransport &gas, double voidage)
+  {
+    const double alpha_g = 1.0 - alpha_s;
+    const double re = gas.rho_g * d * std::fabs(slip) / gas.mu_g;
+    const double are = alpha_g * re;
+    // C_D * |slip| written so that slip -> 0 stays finite (Stokes limit 24 mu / (alpha_g rho d))
+    double cd_slip;
+    if (are < 1000.0)
+      cd_slip = 24.0 * gas.mu_g / (alpha_g * gas.rho_g * d) * (1.0 + 0.15 * std::pow(are, 0.687));
+    else
+      cd_slip = 0.44 * std::fabs(slip);
+    return 0.75 * cd_slip * alpha_s * alpha_g * gas.rho_g / d * voidage;
+  }
+
+  double gidaspow(double alpha_s, double d, double slip, const GasTransport &gas,
+                  const FractionTerms &t)
+  {
+    return (1.0 - t.phi) * beta_ergun(alpha_s, d, slip, gas) +
+        t.phi * wen_yu(alpha_s, d, slip, gas, t.voidage);
+  }
+}    // namespace
+
 double beta_wen_yu(double alpha_s, double d, double slip, const GasTransport &gas)
 {
-  const double alpha_g = 1.0 - alpha_s;
-  const double re = gas.rho_g * d * std::fabs(slip) / gas.mu_g;
-  const double are = alpha_g * re;
-  // C_D * |slip| written so that slip -> 0 stays finite (Stokes limit 24 mu / (alpha_g rho d))
-  double cd_slip;
-  if (are < 1000.0)
-    cd_slip = 24.0 * gas.mu_g / (alpha_g * gas.rho_g * d) * (1.0 + 0.15 * std::pow(are, 0.687));
-  else
-    cd_slip = 0.44 * std::fabs(slip);
-  return 0.75 * cd_slip * alpha_s * alpha_g * gas.rho_g / d * std::pow(alpha_g, -2.65);
+  return wen_yu(alpha_s, d, slip, gas, std::pow(1.0 - alpha_s, -2.65));
 }
 
 double gidaspow_switch(double alpha_s)
@@ -33,8 +58,7 @@ double gidaspow_switch(double alpha_s)
 
 double beta_gidaspow(double alpha_s, double d, double slip, const GasTransport &gas)
 {
-  const double phi = gidaspow_switch(alpha_s);
-  return (1.0 - phi) * beta_ergun(alpha_s, d, slip, gas) + phi * beta_wen_yu(alpha_s, d, slip, gas);
+  return gidaspow(alpha_s, d, slip, gas, FractionTerms(alpha_s));
 }
 
 double beta_group(double alpha_s, double dmean, double dvar, double slip, int dimension,
@@ -46,12 +70,13 @@ double beta_group(double alpha_s, double dmean, double dvar, double slip, int di
                               2.856970013872806};
   static const double w[5] = {0.011257411327721, 0.222075922005613, 0.533333333333333,
                               0.222075922005613, 0.011257411327721};
+  const FractionTerms terms(alpha_s);
   const double sd = std::sqrt(dvar);
   double num = 0.0, den = 0.0;
   for (int q = 0; q < 5; q++) {
     const double d = std::max(dmean + sd * x[q], 0.01 * dmean);
     const double vol = dimension == 2 ? d * d : d * d * d;
-    num += w[q] * vol * beta_gidaspow(alpha_s, d, slip, gas);
+    num += w[q] * vol * gidaspow(alpha_s, d, slip, gas, terms);
     den += w[q] * vol;
   }
   return num / den;

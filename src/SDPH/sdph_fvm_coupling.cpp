@@ -16,22 +16,62 @@ namespace fvm {
     }
   }    // namespace
 
-  bool axis_weights(const GasSolver &s, int a, int face_axis, double x, double kernel,
-                    AxisWeights &out, int lowest)
+  // The four cubic B-spline weights of kernel 1 at the nodes floor(xi) - 1 .. floor(xi) + 2
+  // in closed form (they sum to one); t = xi - floor(xi).
+  static inline void cubic_weights(double t, double w[4])
+  {
+    const double u = 1.0 - t;
+    w[0] = u * u * u / 6.0;
+    w[1] = 2.0 / 3.0 - t * t + 0.5 * t * t * t;
+    w[2] = 2.0 / 3.0 - u * u + 0.5 * u * u * u;
+    w[3] = t * t * t / 6.0;
+  }
+
+  // Whether all nodes within two cells of xi (node units, fl = floor(xi)) exist: the interior
+  // test of weights_at for kernel 1.  Its node range g0..g1 satisfies g0 >= fl - 2 and
+  // g1 <= fl + 3, so most positions are decided without computing it.
+  static inline bool all_nodes_exist(const Block &b, int a, bool faces, double xi, double fl,
+                                     int lowest)
+  {
+    if (b.periodic[a]) return true;
+    const int N = b.nglobal[a];
+    const int low = std::max(lowest, 0);
+    const int f = static_cast<int>(fl);
+    if ((faces ? f - 2 > low : f - 2 >= low) && f + 3 < N) return true;
+    const int g0 = static_cast<int>(std::ceil(xi - 2.0 - 1e-12));
+    const int g1 = static_cast<int>(std::floor(xi + 2.0 + 1e-12));
+    return faces ? (g0 > low && g1 < N) : (g0 >= low && g1 < N);
+  }
+
+  // The weights of kernel 1 where all nodes exist and lie in the stored block (the common
+  // case): no branches per node.  False where they do not apply.  xs: the position in cell
+  // units (x - origin) / h.
+  static inline bool interior_cubic_weights(const GasSolver &s, int a, bool faces, double xs,
+                                            AxisWeights &out, int lowest)
   {
     const Block &b = s.block;
+    const double xi = xs - (faces ? 0.0 : 0.5), fl = std::floor(xi);
+    if (!all_nodes_exist(b, a, faces, xi, fl, lowest)) return false;
+    const int first = static_cast<int>(fl) - 1 - b.lo[a];
+    if (first < -b.g[a] || first + 4 > b.n[a] + b.g[a]) return false;
+    out.first = first;
+    cubic_weights(xi - fl, out.w);
+    out.count = out.w[3] == 0.0 ? 3 : 4;    // 3: x on a node
+    return true;
+  }
+
+  // axis_weights of an axis a < dim, given the position in cell units xs = (x - origin) / h
+  // (which the cell and the face weights of one axis share)
+  static bool weights_at(const GasSolver &s, int a, bool faces, double xs, double kernel,
+                         AxisWeights &out, int lowest)
+  {
+    if (kernel == 1.0 && interior_cubic_weights(s, a, faces, xs, out, lowest)) return true;
+    const Block &b = s.block;
     out.count = 0;
-    if (a >= b.dim) {    // the single layer of a 2-D slice
-      out.first = 0;
-      out.count = 1;
-      out.w[0] = 1.0;
-      return true;
-    }
-    const bool faces = face_axis == a;
-    const double h = b.h[a], inv_kernel = 1.0 / kernel;
+    const double inv_kernel = 1.0 / kernel;
     const double shift = faces ? 0.0 : 0.5;
     // global node index range within 2 hk of x
-    const double xi = (x - b.origin[a]) / h - shift;
+    const double xi = xs - shift;
     const int g0 = static_cast<int>(std::ceil(xi - 2.0 * kernel - 1e-12));
     const int g1 = static_cast<int>(std::floor(xi + 2.0 * kernel + 1e-12));
     if (g1 - g0 + 1 > 6) return false;
@@ -43,21 +83,6 @@ namespace fvm {
     };
     // away from the global edges every node exists (the common case: no per-node tests)
     const bool interior = b.periodic[a] || (faces ? (g0 > low && g1 < N) : (g0 >= low && g1 < N));
-    if (interior && kernel == 1.0) {
-      // the four cubic B-spline weights in closed form (they sum to one): no branches
-      const double fl = std::floor(xi), t = xi - fl, u = 1.0 - t;
-      const int first = static_cast<int>(fl) - 1 - b.lo[a];
-      if (first >= -b.g[a] && first + 4 <= b.n[a] + b.g[a]) {
-        out.first = first;
-        out.count = 4;
-        out.w[0] = u * u * u / 6.0;
-        out.w[1] = 2.0 / 3.0 - t * t + 0.5 * t * t * t;
-        out.w[2] = 2.0 / 3.0 - u * u + 0.5 * u * u * u;
-        out.w[3] = t * t * t / 6.0;
-        if (out.w[3] == 0.0) out.count = 3;    // x on a node
-        return true;
-      }
-    }
     double sum = 0.0;
     out.first = g0 - b.lo[a];
     for (int gi = g0; gi <= g1; gi++) {
@@ -95,6 +120,19 @@ namespace fvm {
     return true;
   }
 
+  bool axis_weights(const GasSolver &s, int a, int face_axis, double x, double kernel,
+                    AxisWeights &out, int lowest)
+  {
+    const Block &b = s.block;
+    if (a >= b.dim) {    // the single layer of a 2-D slice
+      out.first = 0;
+      out.count = 1;
+      out.w[0] = 1.0;
+      return true;
+    }
+    return weights_at(s, a, face_axis == a, (x - b.origin[a]) / b.h[a], kernel, out, lowest);
+  }
+
   bool make_stencil(const GasSolver &s, int grid, const double x[3], double kernel, Stencil3 &st,
                     int floor_layer)
   {
@@ -119,6 +157,75 @@ namespace fvm {
         return false;
     }
     return true;
+  }
+
+  // The weights of axis a < 2 of a 2-D particle in a compact window (pack_window; span 5 for
+  // the cells, whose window also holds face_mean_weights, 4 for the faces) where the closed
+  // form of kernel 1 applies and the window starts at its first node (the common case, small
+  // enough to be inlined); false elsewhere.
+  static inline bool cubic_window(const Block &b, int a, bool faces, double xs, int lowest,
+                                  double w[4], int &start)
+  {
+    const double xi = xs - (faces ? 0.0 : 0.5), fl = std::floor(xi);
+    start = static_cast<int>(fl) - 1 - b.lo[a];
+    if (start < -b.g[a] || start + (faces ? 4 : 5) > b.n[a] + b.g[a] ||
+        !all_nodes_exist(b, a, faces, xi, fl, lowest))
+      return false;
+    cubic_weights(xi - fl, w);
+    return true;
+  }
+
+  // The weights of `a` (at most four nodes) in a zero-padded window of four nodes whose first
+  // slot is `start`, such that `span` slots from `start` lie in the stored block (span 5: the
+  // window of face_mean_weights).  False if they do not fit.
+  static bool pack_window(const Block &b, int axis, const AxisWeights &a, int span, double w[4],
+                          int &start)
+  {
+    start = std::min(a.first, b.n[axis] + b.g[axis] - span);
+    if (a.count > 4 || start < -b.g[axis] || a.first + a.count > start + 4) return false;
+    for (int k = 0; k < 4; k++) w[k] = 0.0;
+    for (int k = 0; k < a.count; k++) w[a.first - start + k] = a.w[k];
+    return true;
+  }
+
+  // cubic_window anywhere else: false if the weights do not fit in a compact window or the
+  // particle is outside the stored block.
+  static bool packed_weights(const GasSolver &s, int a, bool faces, double xs, double kernel,
+                             int lowest, double w[4], int &start)
+  {
+    AxisWeights aw;
+    return weights_at(s, a, faces, xs, kernel, aw, lowest) &&
+        pack_window(s.block, a, aw, faces ? 4 : 5, w, start);
+  }
+
+  bool make_particle_stencils(const GasSolver &s, const double x[3], double kernel,
+                              ParticleStencils &ps, GenericStencils &generic, int floor_layer,
+                              bool allow_compact)
+  {
+    const Block &b = s.block;
+    ps.compact = false;
+    if (allow_compact && b.dim == 2) {
+      double *cell_w[2] = {ps.cx, ps.cy}, *face_w[2] = {ps.fx, ps.fy};
+      int c0[2], f0[2];
+      bool ok = true;
+      for (int a = 0; a < 2 && ok; a++) {
+        const int low = a == 1 ? floor_layer : 0;
+        const double xs = (x[a] - b.origin[a]) / b.h[a];
+        ok = ((kernel == 1.0 && cubic_window(b, a, false, xs, low, cell_w[a], c0[a])) ||
+              packed_weights(s, a, false, xs, kernel, low, cell_w[a], c0[a])) &&
+            ((kernel == 1.0 && cubic_window(b, a, true, xs, low, face_w[a], f0[a])) ||
+             packed_weights(s, a, true, xs, kernel, low, face_w[a], f0[a]));
+      }
+      if (ok) {
+        ps.compact = true;
+        ps.cell0 = b.idx(c0[0], c0[1], 0);
+        ps.face0[0] = b.idx(f0[0], c0[1], 0);
+        ps.face0[1] = b.idx(c0[0], f0[1], 0);
+        return true;
+      }
+    }
+    ps.generic = &generic;
+    return make_stencils(s, x, kernel, generic.cell, generic.face, floor_layer);
   }
 
   double interpolate(const Block &b, const AxisWeights &ax, const AxisWeights &ay,
@@ -147,6 +254,15 @@ namespace fvm {
         const std::size_t base = b.idx(st.ax[0].first, st.ax[1].first + j, st.ax[2].first + k);
         for (int i = 0; i < st.ax[0].count; i++) f[base + i] += wjk * st.ax[0].w[i];
       }
+  }
+
+  AxisWeights face_mean_weights(const AxisWeights &cell)
+  {
+    AxisWeights w;
+    w.first = cell.first;
+    w.count = cell.count + 1;
+    detail::mean_of_neighbours(cell.w, cell.count, w.w);
+    return w;
   }
 
 }    // namespace fvm

@@ -64,3 +64,19 @@ TEST(Drag, GroupAverageMatchesDirectIntegration)
               1e-3);
   }
 }
+
+// The blend reuses the switch and the voidage power of the solids fraction across the
+// quadrature's diameters: it stays the blend of the two public closures.
+TEST(Drag, GidaspowIsTheBlendOfErgunAndWenYu)
+{
+  GasTransport g;
+  for (double as : {1e-6, 0.05, 0.2, 0.3, 0.55})
+    for (double slip : {0.0, 0.3, 40.0})
+      for (double d : {50e-6, 285e-6}) {
+        const double phi = gidaspow_switch(as);
+        EXPECT_DOUBLE_EQ(beta_gidaspow(as, d, slip, g),
+                         (1.0 - phi) * beta_ergun(as, d, slip, g) +
+                             phi * beta_wen_yu(as, d, slip, g))
+            << as << " " << slip << " " << d;
+      }
+}

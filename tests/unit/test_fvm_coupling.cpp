@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace sdph::fvm;
 
@@ -152,4 +153,165 @@ TEST(FvmCoupling, FloorActsLikeAnInletFace)
           EXPECT_LT(c.ax[1].first, L) << "y " << y;
         }
       }
+}
+
+namespace {
+// A field that differs at every slot of the stored block (ghosts included), so that any node
+// or weight mixed up between the two stencil forms shows.
+std::vector<double> ramp(const Block &b, double offset)
+{
+  std::vector<double> f(b.size);
+  for (std::size_t c = 0; c < b.size; c++) f[c] = offset + std::sin(0.37 * c) + 1e-3 * c;
+  return f;
+}
+
+// Both forms of one particle's stencils: compact (when it applies) and generic.
+struct BothForms {
+  ParticleStencils fast, slow;
+  GenericStencils fast_generic, slow_generic;
+  // false if the generic form is refused (no node moves with the gas); the compact form must
+  // then be refused too
+  bool made(const GasSolver &s, const double p[3], double kernel, int floor_layer)
+  {
+    const bool ok = make_particle_stencils(s, p, kernel, slow, slow_generic, floor_layer, false);
+    EXPECT_EQ(make_particle_stencils(s, p, kernel, fast, fast_generic, floor_layer), ok);
+    return ok;
+  }
+};
+
+// Every compact-form function against the generic form at one position (to 1e-14 relative:
+// both sum the same terms in the same order).
+void expect_same_coupling(const GasSolver &s, const BothForms &f, const char *where)
+{
+  const Block &b = s.block;
+  const double tol = 1e-14;
+  ASSERT_FALSE(f.slow.compact) << where;
+  const std::vector<double> cells = ramp(b, 2.0);
+  FaceFields faces = {ramp(b, 3.0), ramp(b, -4.0), ramp(b, 5.0)};
+  EXPECT_NEAR(interpolate_cell(b, f.fast, cells), interpolate_cell(b, f.slow, cells),
+              tol * std::fabs(interpolate_cell(b, f.slow, cells)))
+      << where;
+  double a[3], c[3];
+  interpolate_faces(b, f.fast, faces, a);
+  interpolate_faces(b, f.slow, faces, c);
+  for (int d = 0; d < b.dim; d++) EXPECT_NEAR(a[d], c[d], tol * std::fabs(c[d])) << where << d;
+  interpolate_face_means(b, f.fast, faces, a);
+  interpolate_face_means(b, f.slow, faces, c);
+  for (int d = 0; d < b.dim; d++) EXPECT_NEAR(a[d], c[d], tol * std::fabs(c[d])) << where << d;
+  // deposits onto non-zero fields: the sums per slot
+  std::vector<double> g1 = ramp(b, 1.0), g2 = g1;
+  deposit_cell(b, f.fast, 0.7, g1);
+  deposit_cell(b, f.slow, 0.7, g2);
+  for (std::size_t k = 0; k < b.size; k++) EXPECT_NEAR(g1[k], g2[k], tol * std::fabs(g2[k]));
+  FaceFields k1 = faces, k2 = faces, s1 = faces, s2 = faces;
+  const double v2[3] = {-1.3, 2.1, 0.4};
+  deposit_faces(b, f.fast, 0.9, k1, v2, s1);
+  deposit_faces(b, f.slow, 0.9, k2, v2, s2);
+  for (int d = 0; d < 3; d++)
+    for (std::size_t k = 0; k < b.size; k++) {
+      EXPECT_NEAR(k1[d][k], k2[d][k], tol * std::fabs(k2[d][k])) << where << d;
+      EXPECT_NEAR(s1[d][k], s2[d][k], tol * std::fabs(s2[d][k])) << where << d;
+    }
+  // the node iteration of the heat exchange: weighted sums and the weights' total
+  double q1 = 0.0, q2 = 0.0, w1 = 0.0, w2 = 0.0;
+  for_each_cell_node(b, f.fast, [&](std::size_t k, double w) {
+    q1 += w * cells[k];
+    w1 += w;
+  });
+  for_each_cell_node(b, f.slow, [&](std::size_t k, double w) {
+    q2 += w * cells[k];
+    w2 += w;
+  });
+  EXPECT_NEAR(q1, q2, tol * std::fabs(q2)) << where;
+  EXPECT_NEAR(w1, 1.0, 1e-14) << where;
+  EXPECT_NEAR(w2, 1.0, 1e-14) << where;
+}
+}    // namespace
+
+// The compact 2-D stencils (fixed 4 x 4 windows) give what the generic Stencil3 form gives:
+// interior, next to the walls and the inlet and the outlet, on a floor and across the
+// periodic seam, for kernel 1 (closed-form weights) and narrower kernels (general weights
+// packed into the windows).
+TEST(FvmCoupling, CompactStencilsEqualGenericStencils)
+{
+  for (bool periodic : {true, false}) {
+    Column c;
+    c.b.periodic[0] = periodic;
+    if (!periodic) {
+      c.bc[face_id(0, 0)].type = Bc::wall;
+      c.bc[face_id(0, 1)].type = Bc::wall;
+    }
+    GasSolver s(c.b, c.bc, c.gas, c.set, c.ex);
+    int compact = 0, total = 0;
+    for (double kernel : {0.5, 0.75, 1.0})
+      for (int floor_layer : {0, 3})
+        for (double x : {0.0, 0.0004, 0.0031, 0.005, 0.04, 0.0613, 0.0799, 0.08})
+          for (double y : {0.0, 0.001, 0.021, 0.06, 0.0637, 0.093, 0.119, 0.2}) {
+            const double p[3] = {x, y, 0.0};
+            const std::string where = "periodic " + std::to_string(periodic) + " kernel " +
+                std::to_string(kernel) + " floor " + std::to_string(floor_layer) + " at " +
+                std::to_string(x) + " " + std::to_string(y) + " ";
+            BothForms f;
+            // below a floor the kernel may reach no node above it: refused by both
+            if (!f.made(s, p, kernel, floor_layer)) {
+              EXPECT_LT(y, floor_layer * c.b.h[1]) << where;
+              continue;
+            }
+            total++;
+            if (f.fast.compact) compact++;
+            expect_same_coupling(s, f, where.c_str());
+          }
+    // in this serial block every position has a compact form
+    EXPECT_EQ(compact, total);
+  }
+}
+
+// Where a window does not fit in the stored block (a particle in the outer ghost layers of
+// its rank's block) the generic form is used, with the same results as make_stencils.
+TEST(FvmCoupling, CompactStencilsFallBackToGeneric)
+{
+  Column c;
+  c.b.n[1] = 5;    // this block owns the lower half only: cell rows up to y = 0.1
+  GasSolver s(c.b, c.bc, c.gas, c.set, c.ex);
+  // y = 0.115: in the ghost rows, where the 5-node window of the pressure weights would
+  // reach past the stored block (5 owned + 3 ghost rows of 0.02 m)
+  for (double y : {0.05, 0.095, 0.115}) {
+    const double p[3] = {0.04, y, 0.0};
+    BothForms f;
+    ASSERT_TRUE(f.made(s, p, 1.0, 0));
+    EXPECT_EQ(f.fast.compact, y < 0.1) << y;
+    expect_same_coupling(s, f, "upper ghost band");
+    if (!f.fast.compact) {
+      Stencil3 cell, face[3];
+      ASSERT_TRUE(make_stencils(s, p, 1.0, cell, face));
+      for (int a = 0; a < 3; a++) {
+        EXPECT_EQ(f.fast.generic->cell.ax[a].first, cell.ax[a].first);
+        EXPECT_EQ(f.fast.generic->cell.ax[a].count, cell.ax[a].count);
+      }
+    }
+  }
+}
+
+// 3-D keeps the generic form.
+TEST(FvmCoupling, ThreeDimensionalStencilsAreGeneric)
+{
+  Column c;
+  c.b.dim = 3;
+  c.b.nglobal[2] = c.b.n[2] = 6;
+  c.b.h[2] = 0.01;
+  c.b.periodic[2] = true;
+  GasSolver s(c.b, c.bc, c.gas, c.set, c.ex);
+  const double p[3] = {0.04, 0.09, 0.031};
+  ParticleStencils ps;
+  GenericStencils g;
+  ASSERT_TRUE(make_particle_stencils(s, p, 1.0, ps, g));
+  EXPECT_FALSE(ps.compact);
+  Stencil3 cell, face[3];
+  ASSERT_TRUE(make_stencils(s, p, 1.0, cell, face));
+  std::vector<double> f = ramp(s.block, 1.0);
+  EXPECT_EQ(interpolate_cell(s.block, ps, f), interpolate(s.block, cell, f));
+  FaceFields u = {ramp(s.block, 1.0), ramp(s.block, 2.0), ramp(s.block, 3.0)};
+  double out[3];
+  interpolate_faces(s.block, ps, u, out);
+  for (int d = 0; d < 3; d++) EXPECT_EQ(out[d], interpolate(s.block, face[d], u[d])) << d;
 }
