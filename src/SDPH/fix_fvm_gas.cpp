@@ -967,11 +967,14 @@ void FixFVMGas::couple(bool allow_solve)
       // ideal gas: the density of the current T_g (one gas step behind the energy equation)
       if (ideal_gas) energy_eq->set_ideal_density(s, p_ref, molar_mass);
     }
-    if (two_way)    // the drag deposited in 2.
+    if (two_way) {    // the drag deposited in 2., all components in one exchange
+      double *drag[6];
       for (int d = 0; d < dim; d++) {
-        exchange->add_halo(b, s.drag_k[d].data());
-        exchange->add_halo(b, s.drag_s[d].data());
+        drag[2 * d] = s.drag_k[d].data();
+        drag[2 * d + 1] = s.drag_s[d].data();
       }
+      exchange->add_halo(b, drag, 2 * dim);
+    }
     const sdph::fvm::StepReport r = s.step(dt * nevery);
     mass_in_total += r.mass_in;
     mass_out_total += r.mass_out;
