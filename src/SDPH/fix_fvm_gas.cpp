@@ -27,6 +27,7 @@
 #include "sdph_fvm_solver.h"
 #include "sdph_heat.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
@@ -59,8 +60,12 @@ class MpiExchange : public sdph::fvm::Exchange {
   void add_halo(const Block &b, double *f) override { add_halo(b, &f, 1); }
   void fill_halo(const Block &b, double *const *f, int count) override
   {
+    fill_halo(b, f, count, sdph::fvm::kGhost);
+  }
+  void fill_halo(const Block &b, double *const *f, int count, int width) override
+  {
     for (int d = 0; d < b.dim; d++) {
-      const int n = b.n[d], g = b.g[d];
+      const int n = b.n[d], g = std::min(width, b.g[d]);
       if (grid_[d] == 1) {
         if (b.periodic[d])
           for (int m = 0; m < count; m++) {
@@ -70,7 +75,7 @@ class MpiExchange : public sdph::fvm::Exchange {
         continue;
       }
       // my low owned slab -> the low neighbour's high ghosts, my high one -> the high's low
-      exchange(b, f, count, d, 0, n - g, -g, n, false);
+      exchange(b, f, count, d, 0, n - g, -g, n, g, false);
     }
   }
   void add_halo(const Block &b, double *const *f, int count) override
@@ -90,7 +95,7 @@ class MpiExchange : public sdph::fvm::Exchange {
         continue;
       }
       // my low ghosts -> the low neighbour's high owned slab, my high ghosts -> the high's low
-      exchange(b, f, count, d, -g, n, 0, n - g, true);
+      exchange(b, f, count, d, -g, n, 0, n - g, g, true);
       int lo, hi;
       partners(b, d, lo, hi);
       std::vector<double> zero(sdph::fvm::slab_size(b, d, g), 0.0);
@@ -122,14 +127,13 @@ class MpiExchange : public sdph::fvm::Exchange {
   }
   // Along axis d: send the slabs [send_lo, +g) to the low neighbour and [send_hi, +g) to the
   // high one, receive theirs into [recv_lo, +g) (from the low) and [recv_hi, +g) (from the
-  // high), copying or adding.  The tags tell the two directions apart when both neighbours
+  // high), copying or adding (g: the layers exchanged).  The tags tell the two directions apart when both neighbours
   // are the same rank (two ranks on a periodic axis).
   void exchange(const Block &b, double *const *f, int count, int d, int send_lo, int send_hi,
-                int recv_lo, int recv_hi, bool add)
+                int recv_lo, int recv_hi, int g, bool add)
   {
     int lo, hi;
     partners(b, d, lo, hi);
-    const int g = b.g[d];
     const std::size_t m = sdph::fvm::slab_size(b, d, g), all = m * count;
     sbuf_.resize(2 * all);
     rbuf_.resize(2 * all);

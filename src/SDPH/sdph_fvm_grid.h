@@ -105,6 +105,14 @@ namespace fvm {
     {
       for (int f = 0; f < count; f++) fill_halo(b, fields[f]);
     }
+    // Only the `width` ghost layers next to the owned cells (the five-point operators of the
+    // linear solvers read one): less to copy and send.  The layers beyond are left as they
+    // are.  The default fills them all.
+    virtual void fill_halo(const Block &b, double *const *fields, int count, int /*width*/)
+    {
+      fill_halo(b, fields, count);
+    }
+    void fill_inner_halo(const Block &b, double *field) { fill_halo(b, &field, 1, 1); }
     virtual void add_halo(const Block &b, double *const *fields, int count)
     {
       for (int f = 0; f < count; f++) add_halo(b, fields[f]);

@@ -30,12 +30,13 @@ namespace fvm {
         const double *aj = &a[static_cast<std::size_t>(j) * w];
         double v = ar[r - j];
         for (int m = std::max(j0, j - band); m < j; m++) v -= ar[r - m] * aj[j - m];
-        ar[r - j] = v / aj[0];
+        ar[r - j] = v * aj[0];
       }
       const double diag = ar[0];
       double v = diag;
       for (int m = j0; m < r; m++) v -= ar[r - m] * ar[r - m];
-      ar[0] = v > 1e-12 * std::fabs(diag) ? std::sqrt(v) : std::sqrt(diag > 0.0 ? diag : 1.0);
+      ar[0] =
+          1.0 / (v > 1e-12 * std::fabs(diag) ? std::sqrt(v) : std::sqrt(diag > 0.0 ? diag : 1.0));
     }
   }
 
@@ -46,13 +47,13 @@ namespace fvm {
       const double *lr = &l[static_cast<std::size_t>(r) * w];
       double v = x[r];
       for (int j = std::max(0, r - band); j < r; j++) v -= lr[r - j] * x[j];
-      x[r] = v / lr[0];
+      x[r] = v * lr[0];
     }
     for (int r = n - 1; r >= 0; r--) {
       double v = x[r];
       for (int i = r + 1; i <= std::min(n - 1, r + band); i++)
         v -= l[static_cast<std::size_t>(i) * w + (i - r)] * x[i];
-      x[r] = v / l[static_cast<std::size_t>(r) * w];
+      x[r] = v * l[static_cast<std::size_t>(r) * w];
     }
   }
 
@@ -445,7 +446,7 @@ namespace fvm {
   void GasSolver::apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
                            std::vector<double> &x, std::vector<double> &y)
   {
-    ex.fill_halo(b, x.data());
+    ex.fill_inner_halo(b, x.data());
     for (std::size_t c = 0; c < b.size; c++) {
       if (!mask[c]) continue;
       double v = s.ap[c] * x[c];
@@ -672,7 +673,7 @@ namespace fvm {
     for (int it = 0; it < sweeps; it++)
       for (int half = 0; half < 2; half++) {
         const int colour = backward ? 1 - half : half;
-        if (!(zero_start && it == 0 && half == 0)) ex.fill_halo(b, L.z.data());
+        if (!(zero_start && it == 0 && half == 0)) ex.fill_inner_halo(b, L.z.data());
         for (int k = 0; k < b.n[2]; k++)
           for (int j = 0; j < b.n[1]; j++) {
             const int i0 = (j + k + colour) & 1;
@@ -723,7 +724,7 @@ namespace fvm {
                         std::vector<double> &y)
   {
     const Block &b = block;
-    ex.fill_halo(b, x.data());
+    ex.fill_inner_halo(b, x.data());
     for (std::size_t c = 0; c < b.size; c++) {
       if (!mask[c]) continue;
       double v = s.ap[c] * x[c];
@@ -761,7 +762,7 @@ namespace fvm {
       int count = 0;
       for (int d = 0; d < dim; d++)
         if (which[d]) halo[count++] = (mw.*field)[d].data();
-      ex.fill_halo(b, halo, count);
+      ex.fill_halo(b, halo, count, 1);    // the five-point operator reads one layer
     };
     auto multiply = [&](int d, const std::vector<double> &x, std::vector<double> &y) {
       const Stencil &st = mom[d];

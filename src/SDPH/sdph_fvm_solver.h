@@ -62,7 +62,8 @@ namespace fvm {
   // stored by the rows of its lower band: a[r * (band + 1) + k] = A(r, r - k), k = 0..band
   // (entries before column 0 unused).  A pivot that is not positive (a singular block, e.g.
   // an all-Neumann region) takes the square root of the diagonal instead, so the factor is
-  // still a symmetric positive definite preconditioner.
+  // still a symmetric positive definite preconditioner.  The diagonal slots of the factor
+  // hold 1 / L(r, r) (the solve multiplies instead of dividing).
   void band_cholesky(std::vector<double> &a, int n, int band);
   // Solve L L^T x = b with the factor of band_cholesky; b in x on entry.
   void band_cholesky_solve(const std::vector<double> &l, int n, int band, std::vector<double> &x);
