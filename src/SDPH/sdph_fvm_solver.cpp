@@ -514,7 +514,7 @@ namespace fvm {
   {
     direct = DirectCoarse();
     const Block &b0 = block;
-    if (!has_outlet || b0.periodic[b0.dim - 1]) return;
+    if (!settings.direct_coarse || !has_outlet || b0.periodic[b0.dim - 1]) return;
     // Each level's global extent and this rank's offset in it, from the level-0 offsets:
     // ranks that share an offset along an axis share their extent along it at every level
     // (a brick decomposition), so summing (extent, 1) at each rank's level-0 offset and

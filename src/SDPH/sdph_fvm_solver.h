@@ -44,8 +44,9 @@ namespace fvm {
     int max_pressure_iterations = 5000;
     double momentum_rtol = 1e-4;    // momentum solves per outer iteration, relative residual
     int max_momentum_iterations = 200;
-    bool second_order = true;    // TVD deferred correction (false: pure upwind)
-    bool multigrid = true;       // aggregation multigrid V-cycle as the CG preconditioner
+    bool second_order = true;     // TVD deferred correction (false: pure upwind)
+    bool multigrid = true;        // aggregation multigrid V-cycle as the CG preconditioner
+    bool direct_coarse = true;    // its coarsest level solved directly (else by sweeps)
   };
 
   struct StepReport {

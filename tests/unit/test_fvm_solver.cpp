@@ -317,3 +317,74 @@ TEST(FvmSolver, BandCholeskyStaysFiniteOnASingularOperator)
   band_cholesky_solve(a, n, band, x);
   for (double v : x) EXPECT_TRUE(std::isfinite(v));
 }
+
+// The multigrid's direct coarse solve against Gauss-Seidel sweeps on the same coarsest level:
+// a bed held by drag in the lower half of a 24 x 44 grid with a jet at the bottom (the bubble
+// scene's gas side, smaller).  Both preconditioners must give the same gas to the solver
+// tolerance, and the exact coarse correction must need fewer CG iterations (a wrong global
+// numbering or factor would make it a poor preconditioner and cost more).
+TEST(FvmSolver, DirectCoarseSolveMatchesSweepsWithFewerIterations)
+{
+  auto run = [](bool direct, int &cg_iterations) {
+    Block b;
+    b.dim = 2;
+    b.nglobal[0] = b.n[0] = 24;
+    b.nglobal[1] = b.n[1] = 44;
+    b.h[0] = b.h[1] = 0.0114;
+    std::array<FaceBc, 6> bc;
+    bc[face_id(1, 0)].type = Bc::inlet;
+    bc[face_id(1, 0)].velocity = 0.08;
+    InletPatch orifice;
+    orifice.lo[0] = 0.1368 - 0.0114;
+    orifice.hi[0] = 0.1368 + 0.0114;
+    orifice.velocity = 5.0;
+    bc[face_id(1, 0)].patches.push_back(orifice);
+    bc[face_id(1, 1)].type = Bc::outlet;
+    GasProperties gas;
+    gas.gravity[1] = -9.81;
+    SolverSettings set;
+    set.tolerance = 1e-8;
+    set.direct_coarse = direct;
+    SerialExchange ex;
+    GasSolver s(b, bc, gas, set, ex);
+    const double alpha_s = 0.55, d = 285e-6;
+    for (int j = 0; j < 44; j++)
+      for (int i = 0; i < 24; i++) {
+        const double a = j < 22 ? 1.0 - alpha_s : 1.0;
+        s.alpha[s.block.idx(i, j, 0)] = a;
+        for (int dd = 0; dd < 2; dd++) s.alpha_face[dd][s.block.idx(i, j, 0)] = a;
+      }
+    s.alpha_old = s.alpha;
+    for (int dd = 0; dd < 2; dd++) s.alpha_face_old[dd] = s.alpha_face[dd];
+    sdph::GasTransport tr;
+    cg_iterations = 0;
+    for (int step = 0; step < 10; step++) {
+      for (int dd = 0; dd < 2; dd++)
+        for (int j = 0; j < 44; j++)
+          for (int i = 0; i < 24; i++) {
+            const std::size_t c = s.block.idx(i, j, 0);
+            s.drag_k[dd][c] = j < 22
+                ? sdph::beta_gidaspow(alpha_s, d, std::fabs(s.u[dd][c]), tr) * s.block.cell_volume()
+                : 0.0;
+          }
+      cg_iterations += s.step(5e-5).pressure_iterations;
+    }
+    std::vector<double> p(24 * 44);
+    for (int j = 0; j < 44; j++)
+      for (int i = 0; i < 24; i++) p[i + 24 * j] = s.p[s.block.idx(i, j, 0)];
+    return p;
+  };
+  int with_direct = 0, with_sweeps = 0;
+  const auto p_direct = run(true, with_direct), p_sweeps = run(false, with_sweeps);
+  double pmax = 0.0, worst = 0.0;
+  for (std::size_t c = 0; c < p_direct.size(); c++) {
+    pmax = std::max(pmax, std::fabs(p_sweeps[c]));
+    worst = std::max(worst, std::fabs(p_direct[c] - p_sweeps[c]));
+  }
+  std::printf("[ direct coarse ] CG iterations over 10 gas steps: %d direct, %d sweeps; "
+              "max pressure difference %.3e of %.3f Pa\n",
+              with_direct, with_sweeps, worst, pmax);
+  EXPECT_GT(pmax, 100.0);    // the bed's weight is carried: a real pressure field
+  EXPECT_LT(worst, 1e-6 * pmax);
+  EXPECT_LT(with_direct, with_sweeps);
+}
