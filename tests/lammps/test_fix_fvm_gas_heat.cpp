@@ -309,10 +309,14 @@ run 4000
   EXPECT_LT(worst, 0.01);
 }
 
-// Bad input gives a clear error naming the command and keyword.
-TEST(FixFvmGasHeat, BadInputIsRejected)
+namespace {
+
+// The error of `fix gas all fvm/gas cells 4 8 rho_s 2500 ARGS` on a one-particle 2-D scene
+// ("" if none): the bad-input tests' common scene.
+std::string bad_fix_gas_message(const std::string &args)
 {
-  const std::string scene = R"(
+  auto lmp = make_lammps();
+  commands(lmp.get(), R"(
 units si
 dimension 2
 atom_style sdph
@@ -323,15 +327,19 @@ create_atoms 1 single 0.02 0.04 0
 set_sdph all dmean 1e-3 dvar 0 rho 1 temp 300 mass 2.5e-6
 pair_style zero 0.01
 pair_coeff * *
-)";
-  const std::string base =
-      "fix gas all fvm/gas cells 4 8 rho_s 2500 bc ylo inlet 1.0 bc yhi outlet 0 ";
-  auto message = [&](const std::string &args) {
-    auto lmp = make_lammps();
-    commands(lmp.get(), scene);
-    return error_message([&] {
-      commands(lmp.get(), base + args + "\nrun 0");
-    });
+)");
+  return error_message([&] {
+    commands(lmp.get(), "fix gas all fvm/gas cells 4 8 rho_s 2500 " + args + "\nrun 0");
+  });
+}
+
+}    // namespace
+
+// Bad input gives a clear error naming the command and keyword.
+TEST(FixFvmGasHeat, BadInputIsRejected)
+{
+  auto message = [](const std::string &args) {
+    return bad_fix_gas_message("bc ylo inlet 1.0 bc yhi outlet 0 " + args);
   };
   EXPECT_NE(message("energy yes c_s -800").find("fix fvm/gas: c_s must be > 0"), std::string::npos);
   EXPECT_NE(message("energy yes c_s 800 k_g -1").find("fix fvm/gas: k_g must be > 0"),
@@ -596,24 +604,8 @@ fix 2d all enforce2d
 // rho_g ideal: bad input names the command and keyword.
 TEST(FixFvmGasHeat, IdealGasBadInputIsRejected)
 {
-  const std::string scene = R"(
-units si
-dimension 2
-atom_style sdph
-boundary p f p
-region box block 0 0.04 0 0.08 -0.001 0.001
-create_box 1 box
-create_atoms 1 single 0.02 0.04 0
-set_sdph all dmean 1e-3 dvar 0 rho 1 temp 300 mass 2.5e-6
-pair_style zero 0.01
-pair_coeff * *
-)";
-  auto message = [&](const std::string &args) {
-    auto lmp = make_lammps();
-    commands(lmp.get(), scene);
-    return error_message([&] {
-      commands(lmp.get(), "fix gas all fvm/gas cells 4 8 rho_s 2500 " + args + "\nrun 0");
-    });
+  auto message = [](const std::string &args) {
+    return bad_fix_gas_message(args);
   };
   const std::string open = "bc ylo inlet 1.0 bc yhi outlet 0 ";
   EXPECT_NE(message(open + "rho_g ideal 101325 0.029")
