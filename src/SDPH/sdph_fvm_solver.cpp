@@ -443,10 +443,9 @@ namespace fvm {
     return res;
   }
 
-  void GasSolver::apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
-                           std::vector<double> &x, std::vector<double> &y)
+  void GasSolver::multiply(const Block &b, const Stencil &s, const std::vector<char> &mask,
+                           const std::vector<double> &x, std::vector<double> &y)
   {
-    ex.fill_inner_halo(b, x.data());
     for (std::size_t c = 0; c < b.size; c++) {
       if (!mask[c]) continue;
       double v = s.ap[c] * x[c];
@@ -456,6 +455,13 @@ namespace fvm {
       }
       y[c] = v;
     }
+  }
+
+  void GasSolver::apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
+                           std::vector<double> &x, std::vector<double> &y)
+  {
+    ex.fill_inner_halo(b, x.data());
+    multiply(b, s, mask, x, y);
   }
 
   void GasSolver::build_hierarchy()
@@ -720,29 +726,19 @@ namespace fvm {
     smooth(L, 1, false, true);
   }
 
-  void GasSolver::apply(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
-                        std::vector<double> &y)
+  double GasSolver::local_dot(const std::vector<double> &a, const std::vector<double> &b,
+                              const std::vector<char> &mask) const
   {
-    const Block &b = block;
-    ex.fill_inner_halo(b, x.data());
-    for (std::size_t c = 0; c < b.size; c++) {
-      if (!mask[c]) continue;
-      double v = s.ap[c] * x[c];
-      for (int e = 0; e < b.dim; e++) {
-        const int se = b.stride[e];
-        v -= s.an[2 * e][c] * x[c - se] + s.an[2 * e + 1][c] * x[c + se];
-      }
-      y[c] = v;
-    }
+    double s = 0.0;
+    for (std::size_t c = 0; c < block.size; c++)
+      if (mask[c]) s += a[c] * b[c];
+    return s;
   }
 
   double GasSolver::dot(const std::vector<double> &a, const std::vector<double> &b,
                         const std::vector<char> &mask)
   {
-    double s = 0.0;
-    for (std::size_t c = 0; c < block.size; c++)
-      if (mask[c]) s += a[c] * b[c];
-    return ex.sum(s);
+    return ex.sum(local_dot(a, b, mask));
   }
 
   // Jacobi-preconditioned BiCGStab (van der Vorst 1992) for the momentum systems of all
@@ -764,40 +760,20 @@ namespace fvm {
         if (which[d]) halo[count++] = (mw.*field)[d].data();
       ex.fill_halo(b, halo, count, 1);    // the five-point operator reads one layer
     };
-    auto multiply = [&](int d, const std::vector<double> &x, std::vector<double> &y) {
-      const Stencil &st = mom[d];
-      const std::vector<char> &mask = solved[d];
-      for (std::size_t c = 0; c < n; c++) {
-        if (!mask[c]) continue;
-        double v = st.ap[c] * x[c];
-        for (int e = 0; e < dim; e++) {
-          const int se = b.stride[e];
-          v -= st.an[2 * e][c] * x[c - se] + st.an[2 * e + 1][c] * x[c + se];
-        }
-        y[c] = v;
-      }
-    };
-    auto local_dot = [&](int d, const std::vector<double> &x, const std::vector<double> &y) {
-      const std::vector<char> &mask = solved[d];
-      double v = 0.0;
-      for (std::size_t c = 0; c < n; c++)
-        if (mask[c]) v += x[c] * y[c];
-      return v;
-    };
     bool active[3] = {false, false, false}, all[3] = {true, true, true};
     double r0n[3] = {0, 0, 0}, rho_old[3] = {1, 1, 1}, rho_new[3] = {0, 0, 0};
     double alpha[3] = {1, 1, 1}, omega[3] = {1, 1, 1}, red[9];
     for (int d = 0; d < dim; d++) mw.x[d].swap(u[d]);    // solve in place, u exchanged below
     exchange_all(&MomentumWork::x, all);
     for (int d = 0; d < dim; d++) {
-      multiply(d, mw.x[d], mw.y[d]);
+      multiply(b, mom[d], solved[d], mw.x[d], mw.y[d]);
       const std::vector<char> &mask = solved[d];
       for (std::size_t c = 0; c < n; c++) {
         mw.r[d][c] = mask[c] ? mom[d].rhs[c] - mw.y[d][c] : 0.0;
         mw.r0[d][c] = mw.r[d][c];
         mw.p[d][c] = mw.v[d][c] = 0.0;
       }
-      red[d] = local_dot(d, mw.r[d], mw.r[d]);
+      red[d] = local_dot(mw.r[d], mw.r[d], solved[d]);
     }
     ex.sum(red, dim);
     for (int d = 0; d < dim; d++) {
@@ -823,8 +799,8 @@ namespace fvm {
       for (int d = 0; d < dim; d++) {
         red[d] = 0.0;
         if (!active[d]) continue;
-        multiply(d, mw.z[d], mw.v[d]);
-        red[d] = local_dot(d, mw.r0[d], mw.v[d]);
+        multiply(b, mom[d], solved[d], mw.z[d], mw.v[d]);
+        red[d] = local_dot(mw.r0[d], mw.v[d], solved[d]);
       }
       ex.sum(red, dim);
       for (int d = 0; d < dim; d++) {
@@ -846,10 +822,10 @@ namespace fvm {
       for (int d = 0; d < dim; d++) {
         red[3 * d] = red[3 * d + 1] = red[3 * d + 2] = 0.0;
         if (!active[d]) continue;
-        multiply(d, mw.zs[d], mw.t[d]);
-        red[3 * d] = local_dot(d, mw.s[d], mw.s[d]);
-        red[3 * d + 1] = local_dot(d, mw.t[d], mw.s[d]);
-        red[3 * d + 2] = local_dot(d, mw.t[d], mw.t[d]);
+        multiply(b, mom[d], solved[d], mw.zs[d], mw.t[d]);
+        red[3 * d] = local_dot(mw.s[d], mw.s[d], solved[d]);
+        red[3 * d + 1] = local_dot(mw.t[d], mw.s[d], solved[d]);
+        red[3 * d + 2] = local_dot(mw.t[d], mw.t[d], solved[d]);
       }
       ex.sum(red, 3 * dim);
       bool continuing[3] = {false, false, false};
@@ -874,8 +850,8 @@ namespace fvm {
       for (int d = 0; d < dim; d++) {
         red[2 * d] = red[2 * d + 1] = 0.0;
         if (!continuing[d]) continue;
-        red[2 * d] = local_dot(d, mw.r[d], mw.r[d]);
-        red[2 * d + 1] = local_dot(d, mw.r0[d], mw.r[d]);
+        red[2 * d] = local_dot(mw.r[d], mw.r[d], solved[d]);
+        red[2 * d + 1] = local_dot(mw.r0[d], mw.r[d], solved[d]);
       }
       bool any_continuing = false;
       for (int d = 0; d < dim; d++) any_continuing = any_continuing || continuing[d];
@@ -947,7 +923,7 @@ namespace fvm {
     double rz = dot(kr, kz, mask);
     int it = 0;
     for (it = 1; it <= maxit; it++) {
-      apply(s, mask, kp, kv);
+      apply_on(block, s, mask, kp, kv);
       const double pv = dot(kp, kv, mask);
       if (pv <= 0.0) break;
       const double a = rz / pv;

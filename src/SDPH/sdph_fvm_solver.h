@@ -151,11 +151,14 @@ namespace fvm {
     enum class Kind { scalar, pressure, pcorr, face_alpha, velocity };
     void fill_bc(std::vector<double> &f, Kind kind, int comp);
     double assemble_momentum(int d, double dt, double &ref);
-    void apply(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
-               std::vector<double> &y);
+    // y = A x on the cells of mask (x's ghost layer already filled)
+    static void multiply(const Block &b, const Stencil &s, const std::vector<char> &mask,
+                         const std::vector<double> &x, std::vector<double> &y);
     int solve_momentum(double rtol, int maxit);
     int pcg(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x, double rtol,
             double atol, int maxit, bool singular);
+    double local_dot(const std::vector<double> &a, const std::vector<double> &b,
+                     const std::vector<char> &mask) const;    // this rank's part
     double dot(const std::vector<double> &a, const std::vector<double> &b,
                const std::vector<char> &mask);
     double pressure_correction(double dt, int &iterations, bool final_iteration_u);
