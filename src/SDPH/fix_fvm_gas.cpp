@@ -127,8 +127,8 @@ class MpiExchange : public sdph::fvm::Exchange {
   }
   // Along axis d: send the slabs [send_lo, +g) to the low neighbour and [send_hi, +g) to the
   // high one, receive theirs into [recv_lo, +g) (from the low) and [recv_hi, +g) (from the
-  // high), copying or adding (g: the layers exchanged).  The tags tell the two directions apart when both neighbours
-  // are the same rank (two ranks on a periodic axis).
+  // high), copying or adding (g: the layers exchanged).  The tags tell the two directions
+  // apart when both neighbours are the same rank (two ranks on a periodic axis).
   void exchange(const Block &b, double *const *f, int count, int d, int send_lo, int send_hi,
                 int recv_lo, int recv_hi, int g, bool add)
   {

@@ -27,6 +27,14 @@ namespace fvm {
     w[3] = t * t * t / 6.0;
   }
 
+  // Whether the global nodes g0..g1 of a non-periodic axis of N cells all exist and take
+  // solids: cells from `low` on, faces above it (wall, inlet and floor faces do not move with
+  // the gas), none at or beyond N (outlet faces there go the careful way).
+  static inline bool node_range_exists(bool faces, int g0, int g1, int low, int N)
+  {
+    return (faces ? g0 > low : g0 >= low) && g1 < N;
+  }
+
   // Whether all nodes within two cells of xi (node units, fl = floor(xi)) exist: the interior
   // test of weights_at for kernel 1.  Its node range g0..g1 satisfies g0 >= fl - 2 and
   // g1 <= fl + 3, so most positions are decided without computing it.
@@ -37,25 +45,32 @@ namespace fvm {
     const int N = b.nglobal[a];
     const int low = std::max(lowest, 0);
     const int f = static_cast<int>(fl);
-    if ((faces ? f - 2 > low : f - 2 >= low) && f + 3 < N) return true;
+    if (node_range_exists(faces, f - 2, f + 3, low, N)) return true;
     const int g0 = static_cast<int>(std::ceil(xi - 2.0 - 1e-12));
     const int g1 = static_cast<int>(std::floor(xi + 2.0 + 1e-12));
-    return faces ? (g0 > low && g1 < N) : (g0 >= low && g1 < N);
+    return node_range_exists(faces, g0, g1, low, N);
   }
 
-  // The weights of kernel 1 where all nodes exist and lie in the stored block (the common
-  // case): no branches per node.  False where they do not apply.  xs: the position in cell
-  // units (x - origin) / h.
+  // The four weights of kernel 1 at the position xs in cell units ((x - origin) / h) and the
+  // local slot `start` of their first node, where all nodes within two cells exist and the
+  // `span` slots from `start` lie in the stored block (the common case: no branches per
+  // node); false elsewhere.
+  static inline bool cubic_window(const Block &b, int a, bool faces, double xs, int lowest,
+                                  int span, double w[4], int &start)
+  {
+    const double xi = xs - (faces ? 0.0 : 0.5), fl = std::floor(xi);
+    start = static_cast<int>(fl) - 1 - b.lo[a];
+    if (start < -b.g[a] || start + span > b.n[a] + b.g[a] ||
+        !all_nodes_exist(b, a, faces, xi, fl, lowest))
+      return false;
+    cubic_weights(xi - fl, w);
+    return true;
+  }
+
   static inline bool interior_cubic_weights(const GasSolver &s, int a, bool faces, double xs,
                                             AxisWeights &out, int lowest)
   {
-    const Block &b = s.block;
-    const double xi = xs - (faces ? 0.0 : 0.5), fl = std::floor(xi);
-    if (!all_nodes_exist(b, a, faces, xi, fl, lowest)) return false;
-    const int first = static_cast<int>(fl) - 1 - b.lo[a];
-    if (first < -b.g[a] || first + 4 > b.n[a] + b.g[a]) return false;
-    out.first = first;
-    cubic_weights(xi - fl, out.w);
+    if (!cubic_window(s.block, a, faces, xs, lowest, 4, out.w, out.first)) return false;
     out.count = out.w[3] == 0.0 ? 3 : 4;    // 3: x on a node
     return true;
   }
@@ -82,7 +97,7 @@ namespace fvm {
       return b.periodic[a] || (gi >= low && gi < N);
     };
     // away from the global edges every node exists (the common case: no per-node tests)
-    const bool interior = b.periodic[a] || (faces ? (g0 > low && g1 < N) : (g0 >= low && g1 < N));
+    const bool interior = b.periodic[a] || node_range_exists(faces, g0, g1, low, N);
     double sum = 0.0;
     out.first = g0 - b.lo[a];
     for (int gi = g0; gi <= g1; gi++) {
@@ -159,22 +174,6 @@ namespace fvm {
     return true;
   }
 
-  // The weights of axis a < 2 of a 2-D particle in a compact window (pack_window; span 5 for
-  // the cells, whose window also holds face_mean_weights, 4 for the faces) where the closed
-  // form of kernel 1 applies and the window starts at its first node (the common case, small
-  // enough to be inlined); false elsewhere.
-  static inline bool cubic_window(const Block &b, int a, bool faces, double xs, int lowest,
-                                  double w[4], int &start)
-  {
-    const double xi = xs - (faces ? 0.0 : 0.5), fl = std::floor(xi);
-    start = static_cast<int>(fl) - 1 - b.lo[a];
-    if (start < -b.g[a] || start + (faces ? 4 : 5) > b.n[a] + b.g[a] ||
-        !all_nodes_exist(b, a, faces, xi, fl, lowest))
-      return false;
-    cubic_weights(xi - fl, w);
-    return true;
-  }
-
   // The weights of `a` (at most four nodes) in a zero-padded window of four nodes whose first
   // slot is `start`, such that `span` slots from `start` lie in the stored block (span 5: the
   // window of face_mean_weights).  False if they do not fit.
@@ -211,9 +210,10 @@ namespace fvm {
       for (int a = 0; a < 2 && ok; a++) {
         const int low = a == 1 ? floor_layer : 0;
         const double xs = (x[a] - b.origin[a]) / b.h[a];
-        ok = ((kernel == 1.0 && cubic_window(b, a, false, xs, low, cell_w[a], c0[a])) ||
+        // a compact window of the cells spans 5 slots: it also holds face_mean_weights
+        ok = ((kernel == 1.0 && cubic_window(b, a, false, xs, low, 5, cell_w[a], c0[a])) ||
               packed_weights(s, a, false, xs, kernel, low, cell_w[a], c0[a])) &&
-            ((kernel == 1.0 && cubic_window(b, a, true, xs, low, face_w[a], f0[a])) ||
+            ((kernel == 1.0 && cubic_window(b, a, true, xs, low, 4, face_w[a], f0[a])) ||
              packed_weights(s, a, true, xs, kernel, low, face_w[a], f0[a]));
       }
       if (ok) {
