@@ -285,15 +285,21 @@ namespace fvm {
 
   double GasSolver::local_gas_mass() const
   {
+    return local_gas_mass(alpha, rho);
+  }
+
+  double GasSolver::local_gas_mass(const std::vector<double> &fraction,
+                                   const std::vector<double> &density) const
+  {
     double m = 0.0;
     const Block &b = block;
     if (variable_density) {
       for (std::size_t c = 0; c < b.size; c++)
-        if (owned_cells[c]) m += alpha[c] * rho[c];
+        if (owned_cells[c]) m += fraction[c] * density[c];
       return m * b.cell_volume();
     }
     for (std::size_t c = 0; c < b.size; c++)
-      if (owned_cells[c]) m += alpha[c];
+      if (owned_cells[c]) m += fraction[c];
     return m * gas.rho * b.cell_volume();
   }
 
@@ -1046,19 +1052,7 @@ namespace fvm {
     const Block &b = block;
     for (int d = 0; d < b.dim; d++) u_old[d] = u[d];
     update_ghosts();
-    rep.inventory_before = 0.0;
-    {
-      double m = 0.0;
-      if (variable_density) {
-        for (std::size_t c = 0; c < b.size; c++)
-          if (owned_cells[c]) m += alpha_old[c] * rho_old[c];
-        rep.inventory_before = ex.sum(m * b.cell_volume());
-      } else {
-        for (std::size_t c = 0; c < b.size; c++)
-          if (owned_cells[c]) m += alpha_old[c];
-        rep.inventory_before = ex.sum(m * gas.rho * b.cell_volume());
-      }
-    }
+    rep.inventory_before = ex.sum(local_gas_mass(alpha_old, rho_old));
     for (int it = 1; it <= settings.max_iterations; it++) {
       rep.iterations = it;
       double res = 0.0, ref = 0.0;

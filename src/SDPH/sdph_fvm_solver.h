@@ -140,6 +140,10 @@ namespace fvm {
     std::array<std::vector<double>, 3> dcoef;
     Stencil pc;
     std::vector<double> pcorr;
+    // this rank's gas mass with the given cell fractions and densities (density unused
+    // unless variable_density)
+    double local_gas_mass(const std::vector<double> &fraction,
+                          const std::vector<double> &density) const;
     bool has_outlet = false;
     // work vectors of the Krylov solvers: pressure CG, momentum BiCGStab (one per axis;
     // x holds the velocity being solved for, swapped in and out of u)
