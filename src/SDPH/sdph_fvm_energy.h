@@ -20,11 +20,11 @@
 //
 // Ideal gas (low-Mach form, doc/fix_fvm_gas_energy.rst "Ideal-gas density"): rho_g =
 // p_ref M / (R T_g) per cell, p_ref the constant thermodynamic pressure (the domain needs an
-// outlet), the solver's pressure the dynamic part.  set_ideal_density() gives the solver the density of the current T before a
-// gas step (lagged by one gas step), inlets the density at their inlet temperature.  The
-// energy step then uses the cell mass alpha rho V of the solver's continuity: it goes
-// linearly from the previous step's alpha_prev rho_prev V to the current alpha rho V, so a
-// uniform temperature stays uniform as the gas expands.
+// outlet), the solver's pressure the dynamic part.  set_ideal_density() gives the solver the
+// density of the current T before a gas step (lagged by one gas step), inlets the density at
+// their inlet temperature.  The energy step then uses the cell mass alpha rho V of the
+// solver's continuity: it goes linearly from the previous step's alpha_prev rho_prev V to the
+// current alpha rho V, so a uniform temperature stays uniform as the gas expands.
 #pragma once
 
 #include "sdph_fvm_solver.h"

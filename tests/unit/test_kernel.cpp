@@ -105,21 +105,14 @@ TEST(Kernel, HoistedGradientFactorMatches)
   for (double q : {0.0, 0.1, 0.7, 0.999, 1.001, 1.3, 1.9, 1.999, 2.0, 2.5}) {
     const double r = q * h, rsq = r * r;
     // relative to the value at r = 0: near q = 2 the factor is a small difference
-    auto tol = [](double at0) {
-      return 1e-12 * std::fabs(at0);
+    auto expect_matches = [&](const auto &hoisted, double (*direct)(double, double, int), int dim) {
+      EXPECT_NEAR(hoisted(rsq), direct(r, h, dim), 1e-12 * std::fabs(direct(0.0, h, dim)))
+          << "q " << q << ", dimension " << dim;
     };
-    EXPECT_NEAR(wendland2(rsq), wendland_c2_gradient_factor(r, h, 2),
-                tol(wendland_c2_gradient_factor(0.0, h, 2)))
-        << q;
-    EXPECT_NEAR(wendland3(rsq), wendland_c2_gradient_factor(r, h, 3),
-                tol(wendland_c2_gradient_factor(0.0, h, 3)))
-        << q;
-    EXPECT_NEAR(cubic2(rsq), cubic_spline_gradient_factor(r, h, 2),
-                tol(cubic_spline_gradient_factor(0.0, h, 2)))
-        << q;
-    EXPECT_NEAR(cubic3(rsq), cubic_spline_gradient_factor(r, h, 3),
-                tol(cubic_spline_gradient_factor(0.0, h, 3)))
-        << q;
+    expect_matches(wendland2, wendland_c2_gradient_factor, 2);
+    expect_matches(wendland3, wendland_c2_gradient_factor, 3);
+    expect_matches(cubic2, cubic_spline_gradient_factor, 2);
+    expect_matches(cubic3, cubic_spline_gradient_factor, 3);
   }
   EXPECT_EQ(wendland2(4.0 * h * h * (1 + 1e-12)), 0.0);
   EXPECT_EQ(cubic3(4.0 * h * h * (1 + 1e-12)), 0.0);
