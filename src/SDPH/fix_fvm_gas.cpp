@@ -835,7 +835,8 @@ void FixFVMGas::couple(bool allow_solve)
     for (int d = 0; d < dim; d++) s.alpha_face_old[d] = s.alpha_face[d];
     if (energy_eq) energy_eq->alpha_prev = s.alpha;
   }
-  s.update_ghosts();
+  // the face fractions' ghosts: filled by the gas step, the only reader of them (the coupling
+  // below reads the cells, whose ghosts were filled above)
   nclamped = 0;
   MPI_Allreduce(&clamped, &nclamped, 1, MPI_INT, MPI_SUM, world);
 
