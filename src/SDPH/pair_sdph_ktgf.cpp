@@ -572,7 +572,7 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
 
-  std::vector<double> sin_friction(atom->ntypes + 1, 0.0);
+  sin_friction.resize(atom->ntypes + 1);
   for (int t = 1; t <= atom->ntypes; t++) sin_friction[t] = std::sin(friction_angle[t]);
   for (int i = 0; i < nlocal; i++) {
     const int itype = type[i];

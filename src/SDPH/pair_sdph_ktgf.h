@@ -74,6 +74,7 @@ class PairSDPHKTGF : public Pair {
   double *packing_rho2;               // p_fr / rho^2: its work is elastic, not granular heat
   std::vector<double> pair_factor;    // (1/r) dW/dr of each listed pair, pass 1 -> pass 3
   std::vector<double> inv_heat_capacity;    // 1 / c_s per type, for the force pass
+  std::vector<double> sin_friction;         // sin(friction angle) per type, for the stress pass
   std::vector<double> particle_volume;      // m / rho (local + ghost), for the gradient pass
 
   // time-step limits of the last force computation (all ranks)
