@@ -62,6 +62,15 @@ for np_ in (1, 2):
 w1 = last_run(os.path.join(out, "log.res%s.np1" % ref))[0]
 w2 = last_run(os.path.join(out, "log.res%s.np2" % ref))[0]
 print("1 -> 2 ranks speed-up of the reference run: %.2f" % (w1 / w2))
+alone_log = os.path.join(out, "log.alone")
+if os.path.exists(alone_log):
+    alone, _, steps_short, _, _ = last_run(alone_log)
+    both = [last_run(os.path.join(out, "log.pair_%s" % k))[0] for k in "ab"]
+    ceiling = 2.0 * alone / max(both)
+    print("machine: %d steps of res %s on 1 rank alone %.2f s, two copies at once %.2f s and "
+          "%.2f s: a 2-rank run can be at most %.2f x faster here (2 x alone / slower copy); "
+          "the reference run reached %.0f%% of that" % (steps_short, ref, alone, both[0], both[1],
+                                                        ceiling, 100.0 * (w1 / w2) / ceiling))
 
 try:
     import matplotlib

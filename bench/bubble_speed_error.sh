@@ -10,7 +10,8 @@
 #   bench/bubble_speed_error.sh [lmp] ; RES="2 1.25 1 0.5" REF=1 TEND=0.30 OUT=dir override;
 #   EXTRA adds -var options to the reference 1-rank run (e.g. EXTRA="-var dump 500 -var vtk
 #   500" for figures); REUSE=1 keeps the runs of OUT whose log is complete.  Atoms that leave
-#   the box are counted (lost warn) and reported, not fatal.
+#   the box are counted (lost warn) and reported, not fatal.  Last, the 2-rank speed-up this
+#   machine allows: a short 1-rank run alone, then two copies at once.
 set -e
 here=$(cd "$(dirname "$0")/.." && pwd)
 lmp=${1:-$here/build/lmp}
@@ -19,6 +20,7 @@ REF=${REF:-1}
 TEND=${TEND:-0.30}
 OUT=${OUT:-${TMPDIR:-/tmp}/sdph_bubble_bench}
 mkdir -p "$OUT"
+OUT=$(cd "$OUT" && pwd)
 cp "$here/examples/bubble-orifice/bed.in" "$OUT/bed.in"    # LAMMPS reads its input as it goes
 cd "$OUT"
 mkdir -p gas
@@ -39,4 +41,16 @@ complete "log.res$REF.np2" ||
   mpirun --allow-run-as-root --oversubscribe -np 2 "$lmp" -in bed.in -var pot "$here/potentials" \
     -var res "$REF" -var tend "$TEND" -var thermo 100 -var lost warn -var series "bubble_res$REF.np2.txt" \
     -log "log.res$REF.np2" -screen none
+# What this machine allows a 2-rank run: the reference scene shortened (500 steps), on one
+# rank alone, then two independent copies at once (one per core, no MPI between them).  A
+# perfectly parallel code on 2 ranks can be at most 2 x (alone / slower of the pair) faster.
+short_run() {
+  mkdir -p "$1"
+  (cd "$1" && "$lmp" -in "$OUT/bed.in" -var pot "$here/potentials" -var res "$REF" -var settle 0.005 \
+    -var tend 0.02 -log "$OUT/log.$1" -screen none)
+}
+short_run alone
+short_run pair_a &
+short_run pair_b
+wait
 /usr/bin/python3 "$here/bench/bubble_speed_error.py" "$OUT" "$finest" "$REF" $RES

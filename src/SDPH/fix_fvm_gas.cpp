@@ -523,11 +523,40 @@ double FixFVMGas::particle_diameter(int i, const double *dmean) const
   return dmean ? dmean[i] : 2.0 * atom->radius[i];
 }
 
+// Rank m along axis d owns the cells [bounds[d][m], bounds[d][m+1]): those whose centres lie
+// in its subdomain.  The split is the same on every rank, so are these.
+std::array<std::vector<int>, 3> FixFVMGas::cell_bounds() const
+{
+  const double *split[3] = {comm->xsplit, comm->ysplit, comm->zsplit};
+  std::array<std::vector<int>, 3> bounds;
+  for (int d = 0; d < domain->dimension; d++) {
+    const int np = comm->procgrid[d];
+    bounds[d].resize(np + 1);
+    for (int m = 0; m < np; m++)
+      bounds[d][m] = static_cast<int>(std::ceil(split[d][m] * ncells[d] - 0.5));
+    bounds[d][np] = ncells[d];
+  }
+  return bounds;
+}
+
+// After `balance` or `fix balance` moved the subdomain boundaries, the atoms are on their new
+// ranks but the grid is not: gather the gas state, make the grid of the new split and load
+// the state into it, as a restart does (doc/fix_fvm_gas.rst "Load balancing").
+void FixFVMGas::follow_decomposition()
+{
+  if (cell_bounds() == grid_bounds) return;
+  const std::vector<double> state = global_state(true);
+  create_grid();
+  energy_eq.reset();
+  create_energy();
+  load_state(state.data());
+}
+
 void FixFVMGas::create_grid()
 {
   Block b;
   b.dim = domain->dimension;
-  const double *split[3] = {comm->xsplit, comm->ysplit, comm->zsplit};
+  grid_bounds = cell_bounds();
   const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
   for (int d = 0; d < 3; d++) {
     if (d < b.dim) {
@@ -536,12 +565,8 @@ void FixFVMGas::create_grid()
       b.h[d] = prd[d] / ncells[d];
       b.periodic[d] = domain->periodicity[d] != 0;
       const int me = comm->myloc[d];
-      const int lo = static_cast<int>(std::ceil(split[d][me] * ncells[d] - 0.5));
-      const int hi = (me + 1 == comm->procgrid[d])
-          ? ncells[d]
-          : static_cast<int>(std::ceil(split[d][me + 1] * ncells[d] - 0.5));
-      b.lo[d] = lo;
-      b.n[d] = hi - lo;
+      b.lo[d] = grid_bounds[d][me];
+      b.n[d] = grid_bounds[d][me + 1] - grid_bounds[d][me];
     } else {
       b.nglobal[d] = 1;
       b.origin[d] = domain->boxlo[d];
@@ -669,6 +694,7 @@ void FixFVMGas::update_inlets(bool constants_only)
 
 void FixFVMGas::setup(int)
 {
+  follow_decomposition();    // a `balance` command since the last run
   if (energy_eq && mode == Mode::dem) {
     const double *temp = particle_temp();
     bigint bad = 0, nbad = 0;
@@ -734,6 +760,7 @@ void FixFVMGas::position_signature(double *signature) const
 
 void FixFVMGas::post_force(int)
 {
+  follow_decomposition();    // fix balance: the subdomains may have moved in pre_exchange
   couple(true);
 }
 
@@ -1265,7 +1292,9 @@ constexpr int kEnergyScalars = 2;    // after the fields: heat to the solids, bo
 constexpr int kHeader = 14;
 }    // namespace
 
-void FixFVMGas::write_restart(FILE *fp)
+// The gas state as one list: a header, every field over the global slots, the energy
+// scalars.  On rank 0 only (restart files) or on every rank (a new decomposition).
+std::vector<double> FixFVMGas::global_state(bool on_every_rank)
 {
   sdph::fvm::GasSolver &s = *solver;
   const Block &b = s.block;
@@ -1287,19 +1316,27 @@ void FixFVMGas::write_restart(FILE *fp)
   }
   int nmine = static_cast<int>(mine.size());
   std::vector<int> counts(comm->nprocs), displs(comm->nprocs, 0);
-  MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
+  const bool here = on_every_rank || comm->me == 0;
+  if (on_every_rank)
+    MPI_Allgather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  else
+    MPI_Gather(&nmine, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, world);
   std::vector<double> all;
-  if (comm->me == 0) {
+  if (here) {
     for (int r = 1; r < comm->nprocs; r++) displs[r] = displs[r - 1] + counts[r - 1];
     all.resize(displs.back() + counts.back());
   }
-  MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(), MPI_DOUBLE,
-              0, world);
+  if (on_every_rank)
+    MPI_Allgatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                   MPI_DOUBLE, world);
+  else
+    MPI_Gatherv(mine.data(), nmine, MPI_DOUBLE, all.data(), counts.data(), displs.data(),
+                MPI_DOUBLE, 0, world);
   double heat_total = 0.0;
   MPI_Allreduce(&heat_to_solids, &heat_total, 1, MPI_DOUBLE, MPI_SUM, world);
-  if (comm->me == 0) {
-    std::vector<double> list(kHeader + fields.size() * gsize + (energy_eq ? kEnergyScalars : 0),
-                             0.0);
+  std::vector<double> list;
+  if (here) {
+    list.assign(kHeader + fields.size() * gsize + (energy_eq ? kEnergyScalars : 0), 0.0);
     if (energy_eq) {
       list[kHeader + fields.size() * gsize] = heat_total;
       list[kHeader + fields.size() * gsize + 1] = heat_boundary;
@@ -1320,6 +1357,14 @@ void FixFVMGas::write_restart(FILE *fp)
     list[13] = static_cast<double>(natoms_at_force);
     for (std::size_t m = 0; m + 1 < all.size(); m += 2)
       list[kHeader + static_cast<std::size_t>(all[m])] = all[m + 1];
+  }
+  return list;
+}
+
+void FixFVMGas::write_restart(FILE *fp)
+{
+  const std::vector<double> list = global_state(false);
+  if (comm->me == 0) {
     const int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
     fwrite(list.data(), sizeof(double), list.size(), fp);
@@ -1328,9 +1373,14 @@ void FixFVMGas::write_restart(FILE *fp)
 
 void FixFVMGas::restart(char *buf)
 {
+  load_state(reinterpret_cast<const double *>(buf));
+}
+
+// Each rank takes its own block of a global_state list (the fields' ghosts refilled).
+void FixFVMGas::load_state(const double *list)
+{
   sdph::fvm::GasSolver &s = *solver;
   const Block &b = s.block;
-  const double *list = reinterpret_cast<const double *>(buf);
   const auto fields = restart_fields(s, energy_eq.get(), ideal_gas);
   if (static_cast<int>(list[0]) != b.nglobal[0] || static_cast<int>(list[1]) != b.nglobal[1] ||
       static_cast<int>(list[2]) != b.nglobal[2] || static_cast<int>(list[3]) != b.dim ||

@@ -16,6 +16,7 @@ FixStyle(fvm/gas,FixFVMGas);
 
 #include "fix.h"
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -159,6 +160,12 @@ class FixFVMGas : public Fix {
   double energy_vector(int n);
 
   void create_grid();
+  // the cells of each rank along each axis, from the subdomain split (comm->xsplit, ...)
+  std::array<std::vector<int>, 3> cell_bounds() const;
+  std::array<std::vector<int>, 3> grid_bounds;    // those the grid was made with
+  void follow_decomposition();
+  std::vector<double> global_state(bool on_every_rank);
+  void load_state(const double *list);
   void update_inlets(bool constants_only = false);
   void couple(bool allow_solve);
   double particle_rho_s(int i, const double *rho_s_type) const;

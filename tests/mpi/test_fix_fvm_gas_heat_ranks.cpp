@@ -49,8 +49,10 @@ double fix_vector(LAMMPS_NS::LAMMPS *lmp, int i)
   return lmp->modify->fix[lmp->modify->find_fix("gas")]->compute_vector(i);
 }
 
+// `parallel_script`: the 2-rank side's own script (default: `script`)
 void compare(const std::string &name, const std::string &procs,
-             const std::string &script = run_script, double warm = 290.5)
+             const std::string &script = run_script, double warm = 290.5,
+             const std::string &parallel_script = "")
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
   const std::string data = scene_data_file("fvm_heat_ranks_" + name, build_scene);
@@ -58,7 +60,8 @@ void compare(const std::string &name, const std::string &procs,
     return "units si\ndimension 2\natom_style sdph\natom_modify map array\nboundary f f p\n" + p +
         "read_data " + data + "\n";
   };
-  const auto [serial, parallel] = serial_and_parallel(read("") + script, read(procs) + script);
+  const auto [serial, parallel] = serial_and_parallel(
+      read("") + script, read(procs) + (parallel_script.empty() ? script : parallel_script));
 
   const auto one = gather_atoms(serial.get(), {"temp"});
   const auto two = gather_atoms(parallel.get(), {"temp"});
@@ -93,6 +96,17 @@ std::string ideal_script()
   return s;
 }
 
+// ... and with the cut moved twice: by `balance` before the run (to 0.3 of the width), by fix
+// balance after step 15 (the atoms right of x = 0.06 m weigh 4 times more); for 2 ranks along x
+std::string balanced_ideal_script()
+{
+  std::string s = ideal_script();
+  s.replace(s.find("run 40"), 6,
+            "balance 1.0 x 0.3\nvariable w atom 1+3*(step>15)*(x>0.06)\n"
+            "fix bal all balance 10 1.0 shift x 10 1.0 weight var w\nrun 40");
+  return s;
+}
+
 }    // namespace
 
 TEST(FixFvmGasHeatRanks, SplitAlongXMatchesOneRank)
@@ -113,6 +127,13 @@ TEST(FixFvmGasHeatRanks, IdealGasSplitAlongXMatchesOneRank)
 TEST(FixFvmGasHeatRanks, IdealGasSplitAlongYMatchesOneRank)
 {
   compare("ideal_y", "processors 1 2 1\n", ideal_script(), 290.4);
+}
+
+// The gas state, temperatures included, moves with the cut (doc/fix_fvm_gas.rst "Load
+// balancing") and the run still matches one rank.
+TEST(FixFvmGasHeatRanks, IdealGasWithMovingCutMatchesOneRank)
+{
+  compare("ideal_balance", "processors 2 1 1\n", ideal_script(), 290.4, balanced_ideal_script());
 }
 
 // Total enthalpy of gas and solids on 2 ranks changes by exactly the heat carried through

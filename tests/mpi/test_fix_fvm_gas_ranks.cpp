@@ -3,8 +3,10 @@
 #include "lammps_fixture.h"
 
 #include "fix.h"
+#include "fix_fvm_gas.h"
 #include "lammps.h"
 #include "modify.h"
+#include "sdph_fvm_solver.h"
 
 #include <gtest/gtest.h>
 
@@ -30,7 +32,9 @@ set_sdph all dmean 285e-6 dvar 1e-10 rho 1500 mass 0.08 theta 1e-4
 velocity all set v_vx 0.0 0
 )";
 
-std::string run_script()
+// 40 steps, in two runs; `before` and `between` are commands before each (the parallel side of
+// a comparison with load balancing)
+std::string run_script(const std::string &before = "", const std::string &between = "")
 {
   return R"(
 pair_style zero 0.01
@@ -42,8 +46,8 @@ variable vin equal 0.3+(step>10)*2.0
 fix gas all fvm/gas cells 12 24 rho_s 3060 tol 1e-10 iterations 1000 gravity 0 -9.81 0 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.05 0.07 v_vin dp 0.02 0.09
 fix nve all nve
 fix 2d all enforce2d
-run 40
-)";
+)" + before +
+      "run 10\n" + between + "run 30\n";
 }
 
 double fix_vector(LAMMPS_NS::LAMMPS *lmp, int i)
@@ -51,7 +55,8 @@ double fix_vector(LAMMPS_NS::LAMMPS *lmp, int i)
   return lmp->modify->fix[lmp->modify->find_fix("gas")]->compute_vector(i);
 }
 
-void compare(const std::string &name, const std::string &procs)
+void compare(const std::string &name, const std::string &procs, const std::string &before = "",
+             const std::string &between = "")
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
   const std::string data = scene_data_file("fvm_ranks_" + name, build_scene);
@@ -60,7 +65,7 @@ void compare(const std::string &name, const std::string &procs)
         "read_data " + data + "\n";
   };
   const auto [serial, parallel] =
-      serial_and_parallel(read("") + run_script(), read(procs) + run_script());
+      serial_and_parallel(read("") + run_script(), read(procs) + run_script(before, between));
 
   const std::vector<std::string> f = {"x", "y", "vx", "vy", "theta"};
   const auto one = gather_atoms(serial.get(), f);
@@ -83,6 +88,17 @@ void compare(const std::string &name, const std::string &procs)
     std::printf("[ ranks %s ] max velocity difference / max velocity %.3e, dp %.6f vs %.6f Pa\n",
                 name.c_str(), worst, dp1, dp2);
   EXPECT_GT(std::fabs(dp1), 1.0);
+  if (!between.empty()) {
+    // rank 0 stores the columns of the last cut: 8 of 12 (the weights of the test below)
+    auto *gas = dynamic_cast<LAMMPS_NS::FixFVMGas *>(
+        parallel->modify->fix[parallel->modify->find_fix("gas")]);
+    ASSERT_NE(gas, nullptr);
+    const int n0 = gas->gas_solver()->block.n[0];
+    int columns = 0;
+    MPI_Allreduce(&n0, &columns, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+    EXPECT_EQ(columns, 12);
+    if (world_rank() == 0) { EXPECT_EQ(n0, 8); }
+  }
 }
 
 }    // namespace
@@ -95,6 +111,18 @@ TEST(FixFvmGasRanks, SplitAlongTheHeightMatchesOneRank)
 TEST(FixFvmGasRanks, SplitAcrossTheJetMatchesOneRank)
 {
   compare("x", "processors 2 1 1\n");
+}
+
+// The grid follows the subdomains.  `balance` puts the cut at 0.3 of the width before the
+// first run (4 columns on rank 0).  In the second, fix balance moves it: at its setup back to
+// the middle (6 columns; the atoms are spread evenly in x), after step 25 to about 0.66 of
+// the width (8 columns), when the atoms right of x = 0.06 m weigh 4 times more.  Each time the
+// gas state moves to the new split, and the run still matches one unsplit rank.
+TEST(FixFvmGasRanks, GridFollowsBalanceAndFixBalance)
+{
+  compare("balance", "processors 2 1 1\n", "balance 1.0 x 0.3\n",
+          "variable w atom 1+3*(step>25)*(x>0.06)\n"
+          "fix bal all balance 10 1.0 shift x 10 1.0 weight var w\n");
 }
 
 // 3-D: the grid split along z (the inlet/outlet axis) with a square orifice patch.
