@@ -12,6 +12,8 @@
 
 #include "fix_sdph.h"
 
+#include "pair_sdph_ktgf.h"
+
 #include "atom.h"
 #include "atom_vec_sdph.h"
 #include "comm.h"
@@ -85,7 +87,14 @@ FixSDPH::~FixSDPH()
 
 int FixSDPH::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | PRE_FORCE;
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | PRE_FORCE | POST_RUN;
+}
+
+// the pair's count of steps over its time-step limit, once per run (the first fix sdph)
+void FixSDPH::post_run()
+{
+  auto *pair = dynamic_cast<PairSDPHKTGF *>(force->pair_match("sdph/ktgf", 1));
+  if (pair) pair->report_time_step_excess();
 }
 
 /* ---------------------------------------------------------------------- */

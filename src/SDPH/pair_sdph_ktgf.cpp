@@ -83,7 +83,8 @@ PairSDPHKTGF::PairSDPHKTGF(LAMMPS *lmp) :
     kappa_s(nullptr), nmax(0), gradv(nullptr), stress_rho2(nullptr), sound_speed(nullptr),
     theta_conductivity(nullptr), heat_conductivity(nullptr), pressure(nullptr),
     packing_rho2(nullptr), dt_limit(infinity), dt_sound(infinity), dt_diffusion(infinity),
-    max_sound_speed(0.0), dt_reported(false), dt_warned(false)
+    max_sound_speed(0.0), dt_reported(false), dt_warned(false), limiting_atom(),
+    steps_over_limit(0), steps_checked(0), smallest_limit_step(-1), smallest_limit(infinity)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -421,6 +422,9 @@ void PairSDPHKTGF::init_style()
 
   neighbor->request(this, instance_me);
   dt_reported = dt_warned = false;
+  steps_over_limit = steps_checked = 0;
+  smallest_limit = infinity;
+  smallest_limit_step = -1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -572,6 +576,7 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
 
+  limiting_atom[0] = infinity;
   sin_friction.resize(atom->ntypes + 1);
   for (int t = 1; t <= atom->ntypes; t++) sin_friction[t] = std::sin(friction_angle[t]);
   for (int i = 0; i < nlocal; i++) {
@@ -629,15 +634,22 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
     // explicit limits: sound + advection, viscous, Theta and heat diffusion (PHYSICS.md 2)
     const double speed =
         sqrt(vest[i][0] * vest[i][0] + vest[i][1] * vest[i][1] + vest[i][2] * vest[i][2]);
-    local_dt_sound =
-        std::min(local_dt_sound, sdph::sound_speed_time_step(h, sound_speed[i], speed, cfl));
+    const double dt_sound_i = sdph::sound_speed_time_step(h, sound_speed[i], speed, cfl);
+    local_dt_sound = std::min(local_dt_sound, dt_sound_i);
     local_cmax = std::max(local_cmax, sound_speed[i]);
     const double nu = s.alpha * (mu + s.bulk_viscosity) / rho[i];
     const double theta_diffusivity = s.conductivity / (1.5 * rho[i]);
     const double heat_diffusivity = heat_conductivity[i] / (rho[i] * m.heat_capacity);
     const double diffusivity = std::max({nu, theta_diffusivity, heat_diffusivity});
-    local_dt_diffusion =
-        std::min(local_dt_diffusion, sdph::diffusion_time_step(h, diffusivity, diffusion_number));
+    const double dt_diffusion_i = sdph::diffusion_time_step(h, diffusivity, diffusion_number);
+    local_dt_diffusion = std::min(local_dt_diffusion, dt_diffusion_i);
+    const double dt_i = std::min(dt_sound_i, dt_diffusion_i);
+    if (dt_i < limiting_atom[0]) {
+      const double *xi = atom->x[i];
+      const double atom_data[8] = {
+          dt_i, static_cast<double>(tag[i]), xi[0], xi[1], xi[2], sound_speed[i], speed, rho[i]};
+      std::copy(atom_data, atom_data + 8, limiting_atom);
+    }
   }
 }
 
@@ -795,21 +807,58 @@ void PairSDPHKTGF::check_time_step(double local_sound, double local_diffusion, d
                      "m/s, diffusion {:.6g} s); timestep {:.6g} s\n",
                      dt_limit, dt_sound, max_sound_speed, dt_diffusion, update->dt);
   }
-  if (update->dt > dt_limit) {
-    if (dt_check == DtCheck::ERROR)
-      error->all(FLERR,
-                 "pair_style sdph/ktgf: timestep {} exceeds the time-step limit {} (sound {}, "
-                 "diffusion {}) on step {}",
-                 update->dt, dt_limit, dt_sound, dt_diffusion, update->ntimestep);
-    if (dt_check == DtCheck::WARN && !dt_warned) {
-      dt_warned = true;
-      if (comm->me == 0)
-        error->warning(FLERR,
-                       "pair_style sdph/ktgf: timestep {} exceeds the time-step limit {} (sound "
-                       "{}, diffusion {}) on step {}",
-                       update->dt, dt_limit, dt_sound, dt_diffusion, update->ntimestep);
-    }
+  steps_checked++;
+  if (update->dt <= dt_limit || dt_check == DtCheck::NONE) return;
+  steps_over_limit++;
+  if (dt_limit < smallest_limit) {
+    smallest_limit = dt_limit;
+    smallest_limit_step = update->ntimestep;
   }
+  if (dt_check == DtCheck::ERROR)
+    error->all(FLERR,
+               "pair_style sdph/ktgf: timestep {} exceeds the time-step limit {} (sound {}, "
+               "diffusion {}) on step {}, {}",
+               update->dt, dt_limit, dt_sound, dt_diffusion, update->ntimestep,
+               limiting_atom_text());
+  if (!dt_warned) {
+    dt_warned = true;
+    const std::string where = limiting_atom_text();
+    if (comm->me == 0)
+      error->warning(FLERR,
+                     "pair_style sdph/ktgf: timestep {} exceeds the time-step limit {} (sound {}, "
+                     "diffusion {}) on step {}, {}; the steps over the limit are counted at the "
+                     "end of the run",
+                     update->dt, dt_limit, dt_sound, dt_diffusion, update->ntimestep, where);
+  }
+}
+
+// collective: the atom with the smallest step over all ranks
+std::string PairSDPHKTGF::limiting_atom_text()
+{
+  struct {
+    double dt;
+    int rank;
+  } mine = {limiting_atom[0], comm->me}, smallest;
+  MPI_Allreduce(&mine, &smallest, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  double a[8];
+  std::copy(limiting_atom, limiting_atom + 8, a);
+  MPI_Bcast(a, 8, MPI_DOUBLE, smallest.rank, world);
+  return fmt::format("set by atom {} at ({:.6g}, {:.6g}, {:.6g}) m with c = {:.6g} m/s, |v| = "
+                     "{:.6g} m/s, rho = {:.6g} kg/m3",
+                     static_cast<tagint>(a[1]), a[2], a[3], a[4], a[5], a[6], a[7]);
+}
+
+void PairSDPHKTGF::report_time_step_excess()
+{
+  if (steps_over_limit > 0 && comm->me == 0)
+    utils::logmesg(lmp,
+                   "pair sdph/ktgf: the timestep {} s exceeded the time-step limit in {} of the {} "
+                   "force computations of this run (smallest limit {:.6g} s, on step {})\n",
+                   update->dt, steps_over_limit, steps_checked, smallest_limit,
+                   smallest_limit_step);
+  steps_over_limit = steps_checked = 0;
+  smallest_limit = infinity;
+  smallest_limit_step = -1;
 }
 
 /* ---------------------------------------------------------------------- */

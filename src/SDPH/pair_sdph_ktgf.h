@@ -45,6 +45,8 @@ class PairSDPHKTGF : public Pair {
   void unpack_reverse_comm(int, int *, double *) override;
 
   void *extract(const char *, int &) override;
+  // the end of a run (fix sdph post_run): how many steps exceeded the time-step limit
+  void report_time_step_excess();
   double memory_usage() override;
 
  private:
@@ -80,6 +82,13 @@ class PairSDPHKTGF : public Pair {
   // time-step limits of the last force computation (all ranks)
   double dt_limit, dt_sound, dt_diffusion, max_sound_speed;
   bool dt_reported, dt_warned;
+  // this rank's atom with the smallest step in the last force computation: step, tag, x y z,
+  // c, |v|, rho (named in the message when the timestep exceeds the limit)
+  double limiting_atom[8];
+  std::string limiting_atom_text();
+  // this run: steps whose timestep exceeded the limit, and the smallest limit
+  bigint steps_over_limit, steps_checked, smallest_limit_step;
+  double smallest_limit;
 
   void allocate();
   void grow_peratom();

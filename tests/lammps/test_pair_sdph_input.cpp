@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 using namespace sdph_test;
 
@@ -117,6 +119,46 @@ TEST(PairSDPHKTGFInput, TimeStepLimitFromThePseudoSoundSpeed)
     commands(lmp.get(), "run 1");
   });
   EXPECT_NE(message.find("exceeds the time-step limit"), std::string::npos) << message;
+}
+
+// Over the limit the message names the atom that sets it (here the one with a granular
+// temperature of 400 m2/s2, whose sound speed makes its step cfl h / (c + |v|) the smallest),
+// and dt/check warn counts the force computations over the limit at the end of the run.
+TEST(PairSDPHKTGFInput, TimeStepExcessNamesTheLimitingAtomAndIsCounted)
+{
+  const std::string log = scratch_dir("pair_dt_excess") + "/log.lammps";
+  {
+    auto lmp = make_lammps(MPI_COMM_WORLD, {"-log", log});
+    commands(lmp.get(), uniform_bed);
+    commands(lmp.get(), pair_lines);
+    commands(lmp.get(), "group hot id 17\nset_sdph hot theta 400\nrun 0");
+    const double limit = *extract(lmp.get(), "dt_limit", 0);
+    commands(lmp.get(),
+             "pair_style sdph/ktgf 0.00684 dt/check error\n"
+             "pair_coeff 1 1 3060 0.9 30 0.63 840 1.0\n"
+             "pair_coeff 2 2 2500 0.8 25 0.60 700 2.0\n"
+             "timestep " +
+                 std::to_string(1.2 * limit));
+    const std::string message = error_message([&] {
+      commands(lmp.get(), "run 1");
+    });
+    EXPECT_NE(message.find("set by atom 17 at ("), std::string::npos) << message;
+    commands(lmp.get(),
+             "pair_style sdph/ktgf 0.00684 dt/check warn\n"
+             "pair_coeff 1 1 3060 0.9 30 0.63 840 1.0\n"
+             "pair_coeff 2 2 2500 0.8 25 0.60 700 2.0\n"
+             "run 3");
+  }
+  std::ifstream in(log);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("set by atom 17 at ("), std::string::npos);
+  // the hot atom cools as it conducts and dissipates: some of the 4 computations are over
+  const auto at = text.find("exceeded the time-step limit in ");
+  ASSERT_NE(at, std::string::npos) << text.substr(text.size() > 3000 ? text.size() - 3000 : 0);
+  const int over = std::stoi(text.substr(at + 32));
+  EXPECT_GE(over, 1);
+  EXPECT_LE(over, 4);
+  EXPECT_NE(text.find("of the 4 force computations of this run", at), std::string::npos);
 }
 
 TEST(PairSDPHKTGFInput, MaterialFileGivesTheSameForcesAsCoefficients)
