@@ -28,6 +28,7 @@
 #include "neighbor.h"
 #include "potential_file_reader.h"
 #include "sdph_kernel.h"
+#include "timer.h"
 #include "tokenizer.h"
 #include "update.h"
 
@@ -476,11 +477,20 @@ void PairSDPHKTGF::compute(int eflag, int vflag)
     else
       velocity_gradient_pass<3, sdph::Kernel::CubicSpline>(newton);
   }
-  if (newton) comm->reverse_comm_pair(this);    // gradient contributions of ghosts
+  // The two communications (and their waits for the other ranks) are timed as Comm, not
+  // Pair: the Pair time is then each rank's own work, which fix balance weight time needs to
+  // see an imbalance.
+  if (newton) {
+    timer->stamp(Timer::PAIR);
+    comm->reverse_comm_pair(this);    // gradient contributions of ghosts
+    timer->stamp(Timer::COMM);
+  }
 
   double local_dt[2] = {infinity, infinity}, local_cmax = 0.0;
   stress_pass(local_dt[0], local_dt[1], local_cmax);
+  timer->stamp(Timer::PAIR);
   comm->forward_comm_pair(this);    // stress, c, conductivities, p_fr to the ghosts
+  timer->stamp(Timer::COMM);
 
   if (domain->dimension == 2)
     force_pass<2>(newton);
@@ -488,7 +498,9 @@ void PairSDPHKTGF::compute(int eflag, int vflag)
     force_pass<3>(newton);
   if (vflag_fdotr) virial_fdotr_compute();
 
-  check_time_step(local_dt[0], local_dt[1], local_cmax);
+  timer->stamp(Timer::PAIR);
+  check_time_step(local_dt[0], local_dt[1], local_cmax);    // reductions: timed as Comm
+  timer->stamp(Timer::COMM);
 }
 
 /* ----------------------------------------------------------------------

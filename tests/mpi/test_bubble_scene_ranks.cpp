@@ -4,6 +4,8 @@
 // atoms are not compared by ID; the compared quantities are global: every output of compute
 // fvm/bubble, the bed pressure drop, the solids centre of mass and kinetic energy, the
 // largest speed.  SIMPLEC tolerance 1e-8 (bed.in's gastol): agreement to 1e-6 relative.
+// bed.in's fix balance is off (balance 0): it moves the cut by measured times, which would
+// make the split differ from run to run (a moving cut is tested in test_fix_fvm_gas_ranks).
 #include "lammps_fixture.h"
 
 #include "compute.h"
@@ -27,7 +29,7 @@ void run_bed(LAMMPS_NS::LAMMPS *lmp, const std::string &procs, const std::string
   commands(lmp,
            procs + "variable pot index " + source_path("potentials") +
                "\nvariable res index 2\nvariable settle index 0.005\nvariable tend index "
-               "0.045\nvariable gastol index 1e-8\nvariable series index " +
+               "0.045\nvariable gastol index 1e-8\nvariable balance index 0\nvariable series index " +
                series + "\n");
   lmp->input->file(source_path("examples/bubble-orifice/bed.in").c_str());
 }
