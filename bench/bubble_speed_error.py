@@ -71,6 +71,17 @@ if os.path.exists(alone_log):
           "%.2f s: a 2-rank run can be at most %.2f x faster here (2 x alone / slower copy); "
           "the reference run reached %.0f%% of that" % (steps_short, ref, alone, both[0], both[1],
                                                         ceiling, 100.0 * (w1 / w2) / ceiling))
+alternating = []
+for k in (1, 2, 3):
+    logs = [os.path.join(out, "log.alt%d.np%d" % (k, n)) for n in (1, 2)]
+    if all(os.path.exists(f) for f in logs):
+        alternating.append((last_run(logs[0])[0], last_run(logs[1])[0]))
+if alternating:
+    ratios = sorted(a / b for a, b in alternating)
+    print("1 -> 2 ranks speed-up, %d alternating pairs of %d-step runs: %s (1 rank / 2 ranks, s); "
+          "median %.2f" % (len(alternating), last_run(os.path.join(out, "log.alt1.np1"))[2],
+                           ", ".join("%.2f/%.2f" % p for p in alternating),
+                           ratios[len(ratios) // 2]))
 
 try:
     import matplotlib

@@ -11,7 +11,8 @@
 #   EXTRA adds -var options to the reference 1-rank run (e.g. EXTRA="-var dump 500 -var vtk
 #   500" for figures); REUSE=1 keeps the runs of OUT whose log is complete.  Atoms that leave
 #   the box are counted (lost warn) and reported, not fatal.  Last, the 2-rank speed-up this
-#   machine allows: a short 1-rank run alone, then two copies at once.
+#   machine allows (a short 1-rank run alone, then two copies at once) and the speed-up from
+#   three alternating pairs of short 1- and 2-rank runs.
 set -e
 here=$(cd "$(dirname "$0")/.." && pwd)
 lmp=${1:-$here/build/lmp}
@@ -53,4 +54,13 @@ short_run alone
 short_run pair_a &
 short_run pair_b
 wait
+# The speed-up again from three alternating pairs of shorter runs (1000 steps after 200 of
+# settling), 1 rank then 2: the machine's speed drifts over the minutes of the full runs.
+for k in 1 2 3; do
+  "$lmp" -in bed.in -var pot "$here/potentials" -var res "$REF" -var settle 0.01 -var tend 0.05 \
+    -var series alt.txt -log "log.alt$k.np1" -screen none
+  mpirun --allow-run-as-root --oversubscribe -np 2 "$lmp" -in bed.in -var pot "$here/potentials" \
+    -var res "$REF" -var settle 0.01 -var tend 0.05 -var series alt.txt -log "log.alt$k.np2" \
+    -screen none
+done
 /usr/bin/python3 "$here/bench/bubble_speed_error.py" "$OUT" "$finest" "$REF" $RES
