@@ -544,7 +544,16 @@ std::array<std::vector<int>, 3> FixFVMGas::cell_bounds() const
 // the state into it, as a restart does (doc/fix_fvm_gas.rst "Load balancing").
 void FixFVMGas::follow_decomposition()
 {
-  if (cell_bounds() == grid_bounds) return;
+  const auto bounds = cell_bounds();
+  if (bounds == grid_bounds) return;
+  for (int d = 0; d < domain->dimension; d++)
+    for (std::size_t m = 0; m + 1 < bounds[d].size(); m++)
+      if (bounds[d][m + 1] - bounds[d][m] < sdph::fvm::kGhost)
+        error->all(FLERR,
+                   "fix fvm/gas: after balance / fix balance rank {} along {} would own {} cells "
+                   "of the grid, fewer than the {} it needs (balance less finely, e.g. a larger "
+                   "threshold, or use fewer ranks along that axis)",
+                   m, "xyz"[d], bounds[d][m + 1] - bounds[d][m], sdph::fvm::kGhost);
   const std::vector<double> state = global_state(true);
   create_grid();
   energy_eq.reset();

@@ -125,6 +125,29 @@ TEST(FixFvmGasRanks, GridFollowsBalanceAndFixBalance)
           "fix bal all balance 10 1.0 shift x 10 1.0 weight var w\n");
 }
 
+// A cut that would leave a rank fewer cells than the ghost width stops the run with an error
+// that names the balancing, instead of a grid that cannot exchange its halos.
+TEST(FixFvmGasRanks, BalanceToTooFewCellsGivesANamedError)
+{
+  ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
+  const std::string data = scene_data_file("fvm_ranks_thin", build_scene);
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp.get(),
+           "units si\ndimension 2\natom_style sdph\natom_modify map array\n"
+           "boundary p f p\nprocessors 2 1 1\nread_data " +
+               data + "\n");
+  std::string script = run_script();
+  script.erase(script.find("run 10"));
+  commands(lmp.get(), script + "balance 1.0 x 0.1\n");
+  const std::string message = error_message([&] {
+    commands(lmp.get(), "run 1");
+  });
+  EXPECT_NE(message.find("fix fvm/gas: after balance / fix balance rank 0 along x would own 1 "
+                         "cells of the grid, fewer than the 3 it needs"),
+            std::string::npos)
+      << message;
+}
+
 // 3-D: the grid split along z (the inlet/outlet axis) with a square orifice patch.
 TEST(FixFvmGasRanks, ThreeDimensionalSplitAlongZMatchesOneRank)
 {
