@@ -546,19 +546,34 @@ void FixFVMGas::follow_decomposition()
 {
   const auto bounds = cell_bounds();
   if (bounds == grid_bounds) return;
-  for (int d = 0; d < domain->dimension; d++)
-    for (std::size_t m = 0; m + 1 < bounds[d].size(); m++)
-      if (bounds[d][m + 1] - bounds[d][m] < sdph::fvm::kGhost)
-        error->all(FLERR,
-                   "fix fvm/gas: after balance / fix balance rank {} along {} would own {} cells "
-                   "of the grid, fewer than the {} it needs (balance less finely, e.g. a larger "
-                   "threshold, or use fewer ranks along that axis)",
-                   m, "xyz"[d], bounds[d][m + 1] - bounds[d][m], sdph::fvm::kGhost);
+  require_ghost_width(bounds, true);    // before the gather: the old grid stays usable
   const std::vector<double> state = global_state(true);
   create_grid();
   energy_eq.reset();
   create_energy();
   load_state(state.data());
+}
+
+// Every rank needs at least kGhost cells along each axis (the halo is that wide).  The bounds
+// are the same on every rank, so all of them stop together.
+void FixFVMGas::require_ghost_width(const std::array<std::vector<int>, 3> &bounds,
+                                    bool rebalanced) const
+{
+  for (int d = 0; d < domain->dimension; d++)
+    for (std::size_t m = 0; m + 1 < bounds[d].size(); m++) {
+      const int cells = bounds[d][m + 1] - bounds[d][m];
+      if (cells >= sdph::fvm::kGhost) continue;
+      if (rebalanced)
+        error->all(FLERR,
+                   "fix fvm/gas: after balance / fix balance rank {} along {} would own {} cells "
+                   "of the grid, fewer than the {} it needs (balance less finely, e.g. a larger "
+                   "threshold, or use fewer ranks along that axis)",
+                   m, "xyz"[d], cells, sdph::fvm::kGhost);
+      error->all(FLERR,
+                 "fix fvm/gas: every rank needs at least {} cells along each axis (use more cells "
+                 "or fewer ranks along that axis)",
+                 sdph::fvm::kGhost);
+    }
 }
 
 void FixFVMGas::create_grid()
@@ -595,16 +610,7 @@ void FixFVMGas::create_grid()
                  "(not periodic)",
                  floor_height, b.dim == 2 ? "y" : "z");
   }
-  int bad = 0;
-  for (int d = 0; d < b.dim; d++)
-    if (b.n[d] < sdph::fvm::kGhost) bad = 1;
-  int anybad = 0;
-  MPI_Allreduce(&bad, &anybad, 1, MPI_INT, MPI_MAX, world);
-  if (anybad)
-    error->all(FLERR,
-               "fix fvm/gas: every rank needs at least {} cells along each axis (use more cells "
-               "or fewer ranks along that axis)",
-               sdph::fvm::kGhost);
+  require_ghost_width(grid_bounds, false);
 
   std::array<sdph::fvm::FaceBc, 6> bc;
   for (int f = 0; f < 6; f++) {

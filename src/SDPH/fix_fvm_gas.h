@@ -163,6 +163,7 @@ class FixFVMGas : public Fix {
   // the cells of each rank along each axis, from the subdomain split (comm->xsplit, ...)
   std::array<std::vector<int>, 3> cell_bounds() const;
   std::array<std::vector<int>, 3> grid_bounds;    // those the grid was made with
+  void require_ghost_width(const std::array<std::vector<int>, 3> &bounds, bool rebalanced) const;
   void follow_decomposition();
   std::vector<double> global_state(bool on_every_rank);
   void load_state(const double *list);

@@ -423,9 +423,7 @@ void PairSDPHKTGF::init_style()
 
   neighbor->request(this, instance_me);
   dt_reported = dt_warned = false;
-  steps_over_limit = steps_checked = 0;
-  smallest_limit = infinity;
-  smallest_limit_step = -1;
+  clear_time_step_excess();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -868,6 +866,11 @@ void PairSDPHKTGF::report_time_step_excess()
                    "force computations of this run (smallest limit {:.6g} s, on step {})\n",
                    update->dt, steps_over_limit, steps_checked, smallest_limit,
                    smallest_limit_step);
+  clear_time_step_excess();
+}
+
+void PairSDPHKTGF::clear_time_step_excess()
+{
   steps_over_limit = steps_checked = 0;
   smallest_limit = infinity;
   smallest_limit_step = -1;

@@ -89,6 +89,7 @@ class PairSDPHKTGF : public Pair {
   // this run: steps whose timestep exceeded the limit, and the smallest limit
   bigint steps_over_limit, steps_checked, smallest_limit_step;
   double smallest_limit;
+  void clear_time_step_excess();
 
   void allocate();
   void grow_peratom();
