@@ -1,5 +1,5 @@
 # SDPH superbuild: LAMMPS (from source) with the SDPH package compiled in, plus the tests.
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18)
 project(sdph CXX C)
 
 include(cmake/LammpsSource.cmake)   # sets LAMMPS_SOURCE_DIR (the LAMMPS tree root)
@@ -45,8 +45,11 @@ target_sources(lammps PRIVATE ${SDPH_SOURCES})
 target_include_directories(lammps PUBLIC $<BUILD_INTERFACE:${SDPH_PACKAGE_DIR}>)
 set_target_properties(lammps PROPERTIES CXX_STANDARD 17)
 set_target_properties(lmp PROPERTIES CXX_STANDARD 17 RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-# Our code is warning-free; LAMMPS's own sources keep LAMMPS's flags.
-set_source_files_properties(${SDPH_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Werror")
+# Our code is warning-free; LAMMPS's own sources keep LAMMPS's flags.  The properties must
+# be set in the scope of the directory that defines the lammps target (TARGET_DIRECTORY,
+# CMake 3.18): set in this directory's scope alone they never reach its compile lines.
+set_source_files_properties(${SDPH_SOURCES} TARGET_DIRECTORY lammps
+                            PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Werror")
 
 if(SDPH_ENABLE_TESTS)
   enable_testing()

@@ -336,7 +336,7 @@ void PairSDPHKTGF::set_material(int ilo, int ihi, const sdph::SolidsMaterial &m,
 }
 
 /* ----------------------------------------------------------------------
-   material file (potentials/*.sdph): lines "name rho_s e phi alpha_max c_s kappa_s",
+   material file (potentials/NAME.sdph): lines "name rho_s e phi alpha_max c_s kappa_s",
    read on rank 0 with LAMMPS's potential-file reader and broadcast
 ------------------------------------------------------------------------- */
 
