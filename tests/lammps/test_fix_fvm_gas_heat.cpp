@@ -67,6 +67,57 @@ LAMMPS_NS::FixFVMGas *gas_fix(LAMMPS_NS::LAMMPS *lmp, const std::string &id)
 
 constexpr int kMassIn = 1, kMassOut = 2, kImbalance = 3, kInventory = 7;
 
+// A closed box whose solids are hotter than the gas (set up, after a `run 0`): over 4 runs of
+// 51 steps (odd: they end between gas steps, with heat waiting in cells) the total enthalpy
+// of gas and solids stays constant to 1e-10, the solids' enthalpy change equals the heat
+// they received (1e-9), they give more than min_heat [J] and the gas warms by over 1 K.
+void expect_enthalpy_conserved(LAMMPS_NS::LAMMPS *lmp, const char *label, double min_heat)
+{
+  const double e0 = fix_vector(lmp, "gas", kGasH) + fix_vector(lmp, "gas", kSolidsH);
+  const double s0 = fix_vector(lmp, "gas", kSolidsH);
+  const double g0 = fix_vector(lmp, "gas", kGasT);
+  for (int k = 0; k < 4; k++) {
+    commands(lmp, "run 51");
+    const double e = fix_vector(lmp, "gas", kGasH) + fix_vector(lmp, "gas", kSolidsH);
+    EXPECT_NEAR(e, e0, 1e-10 * e0) << "after " << 51 * (k + 1) << " steps";
+  }
+  const double e = fix_vector(lmp, "gas", kGasH) + fix_vector(lmp, "gas", kSolidsH);
+  const double ds = fix_vector(lmp, "gas", kSolidsH) - s0;
+  const double q = fix_vector(lmp, "gas", kHeatToSolids);
+  std::printf("[ enthalpy ] %s: total %.10e J, drift %.3e (relative %.2e), heat to solids "
+              "%.6e J, solids enthalpy change %.6e J, gas %.3f K -> %.3f K\n",
+              label, e0, e - e0, (e - e0) / e0, q, ds, g0, fix_vector(lmp, "gas", kGasT));
+  EXPECT_LT(q, -min_heat) << "the hot solids must heat the gas";
+  EXPECT_NEAR(ds, q, 1e-9 * std::fabs(q)) << "bookkeeping of the exchanged heat";
+  EXPECT_GT(fix_vector(lmp, "gas", kGasT), g0 + 1.0);
+}
+
+// One grain (diameter d, volume vs, mass m, heat capacity c_s) held still in a uniform
+// stream of gas at tg (velocity U, k_g, cp_g): runs three lumped time constants, one at a
+// time, and checks the grain's temperature (per-atom array `temp_name`, started at t0)
+// against the lumped law T_g - T_s = (T_g - T_0) exp(-t / tau), tau = m c_s / (h A), with
+// the Gunn Nusselt number at alpha_g = 1: h_gs V_s / alpha_s = 6 k_g Nu V_s / d^2 (1 %).
+void expect_lumped_heating(LAMMPS_NS::LAMMPS *lmp, const char *label, const char *temp_name,
+                           double d, double vs, double m, double c_s, double U, double k_g,
+                           double cp_g, double tg, double t0)
+{
+  const double pr = sdph::prandtl_number(cp_g, kMuG, k_g);
+  const double re = kRhoG * d * U / kMuG;
+  const double nu = sdph::gunn_nusselt(1.0, re, pr);
+  const double tau = m * c_s / (6.0 * k_g * nu * vs / (d * d));
+  const int steps = static_cast<int>(std::lround(tau / 1e-4));
+  for (int k = 1; k <= 3; k++) {
+    commands(lmp, "run " + std::to_string(steps));
+    const double ts = gather_atoms(lmp, {temp_name}).at(1)[0];
+    const double t = k * steps * 1e-4;
+    const double expect = tg - (tg - t0) * std::exp(-t / tau);
+    std::printf("[ %s ] t %.5f s (%.2f tau, tau %.5f s, Nu %.4f, Re %.2f): T_s %.4f K, "
+                "lumped law %.4f K, excess ratio %.5f\n",
+                label, t, t / tau, tau, nu, re, ts, expect, (tg - ts) / (tg - expect));
+    EXPECT_NEAR((tg - ts) / (tg - expect), 1.0, 0.01) << "at " << k << " tau";
+  }
+}
+
 }    // namespace
 
 // A closed periodic box with moving parcels hotter than the gas: the total enthalpy of gas
@@ -100,23 +151,7 @@ fix int all sdph
 fix 2d all enforce2d
 run 0
 )");
-  const double e0 = fix_vector(lmp.get(), "gas", kGasH) + fix_vector(lmp.get(), "gas", kSolidsH);
-  const double s0 = fix_vector(lmp.get(), "gas", kSolidsH);
-  const double g0 = fix_vector(lmp.get(), "gas", kGasT);
-  for (int k = 0; k < 4; k++) {
-    commands(lmp.get(), "run 51");    // odd: ends between gas steps (heat waiting in cells)
-    const double e = fix_vector(lmp.get(), "gas", kGasH) + fix_vector(lmp.get(), "gas", kSolidsH);
-    EXPECT_NEAR(e, e0, 1e-10 * e0) << "after " << 51 * (k + 1) << " steps";
-  }
-  const double e = fix_vector(lmp.get(), "gas", kGasH) + fix_vector(lmp.get(), "gas", kSolidsH);
-  const double ds = fix_vector(lmp.get(), "gas", kSolidsH) - s0;
-  const double q = fix_vector(lmp.get(), "gas", kHeatToSolids);
-  std::printf("[ enthalpy ] periodic box: total %.10e J, drift %.3e (relative %.2e), heat to "
-              "solids %.6e J, solids enthalpy change %.6e J, gas %.3f K -> %.3f K\n",
-              e0, e - e0, (e - e0) / e0, q, ds, g0, fix_vector(lmp.get(), "gas", kGasT));
-  EXPECT_LT(q, -100.0) << "the hot solids must heat the gas";
-  EXPECT_NEAR(ds, q, 1e-9 * std::fabs(q)) << "bookkeeping of the exchanged heat";
-  EXPECT_GT(fix_vector(lmp.get(), "gas", kGasT), g0 + 1.0);
+  expect_enthalpy_conserved(lmp.get(), "periodic box", 100.0);
   EXPECT_EQ(fix_vector(lmp.get(), "gas", kBoundaryHeat), 0.0);
 }
 
@@ -182,22 +217,7 @@ fix gas all fvm/gas cells 4 8 rho_s 2500 bc ylo inlet 1.0 bc yhi outlet 0 coupli
 run 20
 fix int all sdph move no
 )");
-  const double pr = sdph::prandtl_number(cp_g, kMuG, k_g);
-  const double re = kRhoG * d * U / kMuG;
-  const double nu = sdph::gunn_nusselt(1.0, re, pr);
-  const double vs = m / rho_s;
-  const double tau = m * c_s / (6.0 * k_g * nu * vs / (d * d));
-  const int steps = static_cast<int>(std::lround(tau / 1e-4));
-  for (int k = 1; k <= 3; k++) {
-    commands(lmp.get(), "run " + std::to_string(steps));
-    const double ts = gather_atoms(lmp.get(), {"temp"}).at(1)[0];
-    const double t = k * steps * 1e-4;
-    const double expect = tg - (tg - t0) * std::exp(-t / tau);
-    std::printf("[ lumped ] t %.5f s (%.2f tau, tau %.5f s, Nu %.4f, Re %.2f): T_s %.4f K, "
-                "lumped law %.4f K, excess ratio %.5f\n",
-                t, t / tau, tau, nu, re, ts, expect, (tg - ts) / (tg - expect));
-    EXPECT_NEAR((tg - ts) / (tg - expect), 1.0, 0.01) << "at " << k << " tau";
-  }
+  expect_lumped_heating(lmp.get(), "lumped", "temp", d, m / rho_s, m, c_s, U, k_g, cp_g, tg, t0);
 }
 
 // Schumann (1929): hot gas enters a fixed packed bed at constant velocity; gas and solids
@@ -670,21 +690,7 @@ reset_timestep 0
 run 0
 )");
   const double s0 = fix_vector(lmp.get(), "gas", kSolidsH);
-  const double pr = sdph::prandtl_number(cp_g, kMuG, k_g);
-  const double re = kRhoG * d * U / kMuG;
-  const double nu = sdph::gunn_nusselt(1.0, re, pr);
-  const double tau = m * c_s / (6.0 * k_g * nu * vs / (d * d));
-  const int steps = static_cast<int>(std::lround(tau / 1e-4));
-  for (int k = 1; k <= 3; k++) {
-    commands(lmp.get(), "run " + std::to_string(steps));
-    const double ts = gather_atoms(lmp.get(), {"d_temp"}).at(1)[0];
-    const double t = k * steps * 1e-4;
-    const double expect = tg - (tg - t0) * std::exp(-t / tau);
-    std::printf("[ dem lumped ] t %.5f s (%.2f tau, tau %.5f s, Nu %.4f, Re %.2f): T_s %.4f K, "
-                "lumped law %.4f K, excess ratio %.5f\n",
-                t, t / tau, tau, nu, re, ts, expect, (tg - ts) / (tg - expect));
-    EXPECT_NEAR((tg - ts) / (tg - expect), 1.0, 0.01) << "at " << k << " tau";
-  }
+  expect_lumped_heating(lmp.get(), "dem lumped", "d_temp", d, vs, m, c_s, U, k_g, cp_g, tg, t0);
   const double ds = fix_vector(lmp.get(), "gas", kSolidsH) - s0;
   const double q = fix_vector(lmp.get(), "gas", kHeatToSolids);
   EXPECT_NEAR(ds, q, 1e-9 * std::fabs(q)) << "heat from the gas = the sphere's enthalpy change";
@@ -737,23 +743,7 @@ fix int all nve
 fix 2d all enforce2d
 run 0
 )");
-  const double e0 = fix_vector(lmp.get(), "gas", kGasH) + fix_vector(lmp.get(), "gas", kSolidsH);
-  const double s0 = fix_vector(lmp.get(), "gas", kSolidsH);
-  const double g0 = fix_vector(lmp.get(), "gas", kGasT);
-  for (int k = 0; k < 4; k++) {
-    commands(lmp.get(), "run 51");
-    const double e = fix_vector(lmp.get(), "gas", kGasH) + fix_vector(lmp.get(), "gas", kSolidsH);
-    EXPECT_NEAR(e, e0, 1e-10 * e0) << "after " << 51 * (k + 1) << " steps";
-  }
-  const double e = fix_vector(lmp.get(), "gas", kGasH) + fix_vector(lmp.get(), "gas", kSolidsH);
-  const double ds = fix_vector(lmp.get(), "gas", kSolidsH) - s0;
-  const double q = fix_vector(lmp.get(), "gas", kHeatToSolids);
-  std::printf("[ enthalpy ] DEM periodic box: total %.10e J, drift %.3e (relative %.2e), heat to "
-              "solids %.6e J, solids enthalpy change %.6e J, gas %.3f K -> %.3f K\n",
-              e0, e - e0, (e - e0) / e0, q, ds, g0, fix_vector(lmp.get(), "gas", kGasT));
-  EXPECT_LT(q, -10.0) << "the hot spheres must heat the gas";
-  EXPECT_NEAR(ds, q, 1e-9 * std::fabs(q));
-  EXPECT_GT(fix_vector(lmp.get(), "gas", kGasT), g0 + 1.0);
+  expect_enthalpy_conserved(lmp.get(), "DEM periodic box", 10.0);
 }
 
 // DEM spheres with energy yes: the temperature property and a heat capacity are required.
