@@ -18,6 +18,7 @@
 #include "math_const.h"
 #include "memory.h"
 #include "pair.h"
+#include "timer.h"
 #include "update.h"
 #include "variable.h"
 
@@ -46,9 +47,15 @@ const char *face_names[6] = {"xlo", "xhi", "ylo", "yhi", "zlo", "zhi"};
 // Halo exchange with the brick neighbours of LAMMPS's processor grid.  Along each axis both
 // directions are posted at once (one message latency per axis instead of two, and all fields
 // of a call in one message): the gas step of a small grid is bound by exchange latency.
+// The waits for the messages and reductions are timed as Comm, not Modify (as pair
+// sdph/ktgf does for its own): Modify is then the fix's own work on each rank, and the
+// latency and the waits for a slower rank show as Comm.
 class MpiExchange : public sdph::fvm::Exchange {
  public:
-  MpiExchange(MPI_Comm world, const int procneigh[3][2], const int procgrid[3]) : world_(world)
+  MpiExchange(MPI_Comm world, const int procneigh[3][2], const int procgrid[3],
+              LAMMPS_NS::Timer *timer) :
+      world_(world),
+      timer_(timer)
   {
     for (int d = 0; d < 3; d++) {
       nb_[d][0] = procneigh[d][0];
@@ -107,17 +114,22 @@ class MpiExchange : public sdph::fvm::Exchange {
   }
   void sum(double *v, int count) override
   {
+    timer_->stamp(LAMMPS_NS::Timer::MODIFY);
     MPI_Allreduce(MPI_IN_PLACE, v, count, MPI_DOUBLE, MPI_SUM, world_);
+    timer_->stamp(LAMMPS_NS::Timer::COMM);
   }
   double max(double v) override
   {
     double r;
+    timer_->stamp(LAMMPS_NS::Timer::MODIFY);
     MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, world_);
+    timer_->stamp(LAMMPS_NS::Timer::COMM);
     return r;
   }
 
  private:
   MPI_Comm world_;
+  LAMMPS_NS::Timer *timer_;
   int nb_[3][2], grid_[3];
   std::vector<double> sbuf_, rbuf_;
   void partners(const Block &b, int d, int &lo, int &hi) const
@@ -154,7 +166,9 @@ class MpiExchange : public sdph::fvm::Exchange {
       for (int k = 0; k < count; k++) sdph::fvm::pack_slab(b, f[k], d, send_hi, g, to_hi + k * m);
       MPI_Isend(to_hi, len, MPI_DOUBLE, hi, kTagUp, world_, &req[nreq++]);
     }
+    timer_->stamp(LAMMPS_NS::Timer::MODIFY);
     MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
+    timer_->stamp(LAMMPS_NS::Timer::COMM);
     // the high side first: with fewer than 2 g cells the two slabs overlap and the sums keep
     // the order of the serial copies
     for (int k = 0; k < count; k++) {
@@ -633,7 +647,7 @@ void FixFVMGas::create_grid()
   set.tolerance = tolerance;
   set.max_iterations = max_iterations;
   set.relax_u = relax;
-  exchange = std::make_unique<MpiExchange>(world, comm->procneigh, comm->procgrid);
+  exchange = std::make_unique<MpiExchange>(world, comm->procneigh, comm->procgrid, timer);
   solver = std::make_unique<sdph::fvm::GasSolver>(b, bc, gas, set, *exchange);
   // start from the outlet pressure (or 0) everywhere
   double p0 = 0.0;
@@ -880,7 +894,9 @@ void FixFVMGas::couple(bool allow_solve)
   // the face fractions' ghosts: filled by the gas step, the only reader of them (the coupling
   // below reads the cells, whose ghosts were filled above)
   nclamped = 0;
+  timer->stamp(Timer::MODIFY);
   MPI_Allreduce(&clamped, &nclamped, 1, MPI_INT, MPI_SUM, world);
+  timer->stamp(Timer::COMM);
 
   // 2. drag coefficient per particle, partially eliminated over the particle step; on gas
   // steps deposited onto the faces here (drag_k and drag_s for the gas solve in 3.)
@@ -1117,7 +1133,9 @@ void FixFVMGas::couple(bool allow_solve)
   }
   last_force_step = step;
   natoms_at_force = atom->natoms;
+  timer->stamp(Timer::MODIFY);
   MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
+  timer->stamp(Timer::COMM);
 
   if (allow_solve && vtk_every > 0 && step % vtk_every == 0) write_vtk();
 }
@@ -1136,7 +1154,9 @@ void FixFVMGas::check_finite(const char *where)
           if (!std::isfinite(s.u[d][c])) bad = 2;
       }
   int any = 0;
+  timer->stamp(Timer::MODIFY);
   MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
+  timer->stamp(Timer::COMM);
   if (any)
     error->all(FLERR, "fix fvm/gas: non-finite gas {} {} at step {} (residuals {} {})",
                any == 1 ? "pressure" : "velocity", where, update->ntimestep, last_res_u,
