@@ -6,7 +6,6 @@ import sys
 import numpy as np
 
 
-
 def last_run(log):
     """Loop time, steps, atoms and the timing breakdown of the last run in a LAMMPS log."""
     text = open(log).read()
@@ -64,7 +63,8 @@ def main(out, finest, ref, resolutions):
         err, err_seen, onset = de_errors(tf, df, t, d)
         rows.append((r, atoms, wall, atoms * steps / wall, err, err_seen))
         lost = lost_atoms(os.path.join(out, "log.res%s.np1" % r))
-        seen = "" if r == finest else "; from t = %.3f s, when its grid first sees the bubble: %.4f m" % (onset, err_seen)
+        seen = "" if r == finest else (
+            "; from t = %.3f s, when its grid first sees the bubble: %.4f m" % (onset, err_seen))
         print("bubble scene res %s: %d atoms, %d steps on %d rank: wall %.1f s (%.1f%% CPU use), "
               "%.3g particle-steps/s, max |D_e - D_e(res %s)| over t <= 0.25 s = %.4f m%s%s"
               % (r, atoms, steps, procs, wall, sec["CPU use"][0], atoms * steps / wall, finest, err,
