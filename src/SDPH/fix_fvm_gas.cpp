@@ -199,8 +199,8 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     two_way(true), rho_s_keyword(-1.0), dp_lo(0), dp_hi(0), dp_set(false), vtk_every(0),
     rho_g(1.225), mu_g(1.7895e-5), tolerance(1e-5), max_iterations(200), relax(0.9),
     have_state(false), last_gas_step(-1), mass_in_total(0), mass_out_total(0), last_imbalance(0),
-    last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0), nclamped(0),
-    stored(nullptr), last_force_step(-1),
+    last_res_u(0), last_res_c(0), last_iterations(0), last_pressure_iterations(0),
+    coupling_summed(true), stored(nullptr), last_force_step(-1),
     natoms_at_force(-1), signature_at_force{std::nan(""), 0.0}, energy(false), cp_g(1006.43),
     k_g(0.0242), temp_g0(293.15), c_s_keyword(-1.0), heat_groupbit(0), heat_to_solids(0.0),
     heat_boundary(0.0), last_substeps(0), ideal_gas(false), p_ref(0.0), molar_mass(0.0)
@@ -217,8 +217,8 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
     ncells[d] = 0;
     cell_size[d] = 0.0;
     gravity[d] = 0.0;
-    coupling_force[d] = 0.0;
   }
+  for (int k = 0; k < 4; k++) coupling_partial[k] = coupling_total[k] = 0.0;
   const int dim = domain->dimension;
   for (int f = 0; f < 6; f++) {
     bc_type[f] = static_cast<int>(Bc::wall);
@@ -759,7 +759,8 @@ void FixFVMGas::setup(int)
       if (energy_eq && avec)
         avec->dtemp[i] += stored[i][4] / (atom->rmass[i] * particle_c_s(i, c_s_type));
     }
-    MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
+    for (int d = 0; d < 3; d++) coupling_partial[d] = fsum[d];
+    coupling_summed = false;
     return;
   }
   couple(false);
@@ -893,10 +894,7 @@ void FixFVMGas::couple(bool allow_solve)
   }
   // the face fractions' ghosts: filled by the gas step, the only reader of them (the coupling
   // below reads the cells, whose ghosts were filled above)
-  nclamped = 0;
-  timer->stamp(Timer::MODIFY);
-  MPI_Allreduce(&clamped, &nclamped, 1, MPI_INT, MPI_SUM, world);
-  timer->stamp(Timer::COMM);
+  coupling_partial[3] = clamped;
 
   // 2. drag coefficient per particle, partially eliminated over the particle step; on gas
   // steps deposited onto the faces here (drag_k and drag_s for the gas solve in 3.)
@@ -1133,9 +1131,8 @@ void FixFVMGas::couple(bool allow_solve)
   }
   last_force_step = step;
   natoms_at_force = atom->natoms;
-  timer->stamp(Timer::MODIFY);
-  MPI_Allreduce(fsum, coupling_force, 3, MPI_DOUBLE, MPI_SUM, world);
-  timer->stamp(Timer::COMM);
+  for (int d = 0; d < 3; d++) coupling_partial[d] = fsum[d];
+  coupling_summed = false;
 
   if (allow_solve && vtk_every > 0 && step % vtk_every == 0) write_vtk();
 }
@@ -1249,6 +1246,18 @@ double FixFVMGas::compute_scalar()
   return pressure_drop(nullptr);
 }
 
+// the coupling force and clamped-cell count of the last coupling, summed over the ranks once
+// per coupling, on the first output that asks (LAMMPS evaluates thermo and variables on
+// every rank, so the reduction is collective as compute_vector must be)
+const double *FixFVMGas::coupling_totals()
+{
+  if (!coupling_summed) {
+    MPI_Allreduce(coupling_partial, coupling_total, 4, MPI_DOUBLE, MPI_SUM, world);
+    coupling_summed = true;
+  }
+  return coupling_total;
+}
+
 double FixFVMGas::compute_vector(int n)
 {
   switch (n) {
@@ -1280,14 +1289,14 @@ double FixFVMGas::compute_vector(int n)
     case 12:
     case 13:
     case 14:
-      return coupling_force[n - 12];
+      return coupling_totals()[n - 12];
     case 15: {
       double am = 0.0;
       pressure_drop(&am);
       return am;
     }
     case 16:
-      return nclamped;
+      return coupling_totals()[3];
     default:
       return n >= kVectorSize ? energy_vector(n - kVectorSize) : 0.0;
   }

@@ -104,8 +104,14 @@ class FixFVMGas : public Fix {
 
   // diagnostics
   double mass_in_total, mass_out_total, last_imbalance, last_res_u, last_res_c;
-  int last_iterations, last_pressure_iterations, nclamped;
-  double coupling_force[3];
+  int last_iterations, last_pressure_iterations;
+  // this rank's part of the last coupling's force on the gas group and clamped cells,
+  // summed over the ranks only when an output asks (compute_vector is collective), not on
+  // every step
+  double coupling_partial[4];    // force x y z, clamped cells
+  double coupling_total[4];
+  bool coupling_summed;
+  const double *coupling_totals();
 
   std::vector<double> work_s;    // deposit buffer
   // per coupled particle: stencils, drag and gas state of one coupling pass; kept from step

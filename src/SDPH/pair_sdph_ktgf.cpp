@@ -802,11 +802,12 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
 
 void PairSDPHKTGF::check_time_step(double local_sound, double local_diffusion, double local_cmax)
 {
-  double local[2] = {local_sound, local_diffusion}, global[2];
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
-  MPI_Allreduce(&local_cmax, &max_sound_speed, 1, MPI_DOUBLE, MPI_MAX, world);
+  // one reduction: the largest c is the smallest -c
+  double local[3] = {local_sound, local_diffusion, -local_cmax}, global[3];
+  MPI_Allreduce(local, global, 3, MPI_DOUBLE, MPI_MIN, world);
   dt_sound = global[0];
   dt_diffusion = global[1];
+  max_sound_speed = -global[2];
   dt_limit = std::min(dt_sound, dt_diffusion);
 
   if (!dt_reported) {
