@@ -114,16 +114,16 @@ class MpiExchange : public sdph::fvm::Exchange {
   }
   void sum(double *v, int count) override
   {
-    timer_->stamp(LAMMPS_NS::Timer::MODIFY);
-    MPI_Allreduce(MPI_IN_PLACE, v, count, MPI_DOUBLE, MPI_SUM, world_);
-    timer_->stamp(LAMMPS_NS::Timer::COMM);
+    as_comm([&] {
+      MPI_Allreduce(MPI_IN_PLACE, v, count, MPI_DOUBLE, MPI_SUM, world_);
+    });
   }
   double max(double v) override
   {
     double r;
-    timer_->stamp(LAMMPS_NS::Timer::MODIFY);
-    MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, world_);
-    timer_->stamp(LAMMPS_NS::Timer::COMM);
+    as_comm([&] {
+      MPI_Allreduce(&v, &r, 1, MPI_DOUBLE, MPI_MAX, world_);
+    });
     return r;
   }
 
@@ -132,6 +132,13 @@ class MpiExchange : public sdph::fvm::Exchange {
   LAMMPS_NS::Timer *timer_;
   int nb_[3][2], grid_[3];
   std::vector<double> sbuf_, rbuf_;
+  // the time so far as Modify, that of the wait as Comm
+  template <class Wait> void as_comm(Wait &&wait)
+  {
+    timer_->stamp(LAMMPS_NS::Timer::MODIFY);
+    wait();
+    timer_->stamp(LAMMPS_NS::Timer::COMM);
+  }
   void partners(const Block &b, int d, int &lo, int &hi) const
   {
     lo = (b.at_low(d) && !b.periodic[d]) ? MPI_PROC_NULL : nb_[d][0];
@@ -166,9 +173,9 @@ class MpiExchange : public sdph::fvm::Exchange {
       for (int k = 0; k < count; k++) sdph::fvm::pack_slab(b, f[k], d, send_hi, g, to_hi + k * m);
       MPI_Isend(to_hi, len, MPI_DOUBLE, hi, kTagUp, world_, &req[nreq++]);
     }
-    timer_->stamp(LAMMPS_NS::Timer::MODIFY);
-    MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
-    timer_->stamp(LAMMPS_NS::Timer::COMM);
+    as_comm([&] {
+      MPI_Waitall(nreq, req, MPI_STATUSES_IGNORE);
+    });
     // the high side first: with fewer than 2 g cells the two slabs overlap and the sums keep
     // the order of the serial copies
     for (int k = 0; k < count; k++) {
@@ -759,8 +766,7 @@ void FixFVMGas::setup(int)
       if (energy_eq && avec)
         avec->dtemp[i] += stored[i][4] / (atom->rmass[i] * particle_c_s(i, c_s_type));
     }
-    for (int d = 0; d < 3; d++) coupling_partial[d] = fsum[d];
-    coupling_summed = false;
+    record_coupling_force(fsum);
     return;
   }
   couple(false);
@@ -1131,8 +1137,7 @@ void FixFVMGas::couple(bool allow_solve)
   }
   last_force_step = step;
   natoms_at_force = atom->natoms;
-  for (int d = 0; d < 3; d++) coupling_partial[d] = fsum[d];
-  coupling_summed = false;
+  record_coupling_force(fsum);
 
   if (allow_solve && vtk_every > 0 && step % vtk_every == 0) write_vtk();
 }
@@ -1150,10 +1155,7 @@ void FixFVMGas::check_finite(const char *where)
         for (int d = 0; d < b.dim; d++)
           if (!std::isfinite(s.u[d][c])) bad = 2;
       }
-  int any = 0;
-  timer->stamp(Timer::MODIFY);
-  MPI_Allreduce(&bad, &any, 1, MPI_INT, MPI_MAX, world);
-  timer->stamp(Timer::COMM);
+  const int any = static_cast<int>(exchange->max(bad));    // timed as Comm, as the solver's
   if (any)
     error->all(FLERR, "fix fvm/gas: non-finite gas {} {} at step {} (residuals {} {})",
                any == 1 ? "pressure" : "velocity", where, update->ntimestep, last_res_u,
@@ -1244,6 +1246,13 @@ double FixFVMGas::pressure_drop(double *alpha_mean) const
 double FixFVMGas::compute_scalar()
 {
   return pressure_drop(nullptr);
+}
+
+// this rank's coupling force of the last coupling (or re-application of the stored forces)
+void FixFVMGas::record_coupling_force(const double fsum[3])
+{
+  for (int d = 0; d < 3; d++) coupling_partial[d] = fsum[d];
+  coupling_summed = false;
 }
 
 // the coupling force and clamped-cell count of the last coupling, summed over the ranks once

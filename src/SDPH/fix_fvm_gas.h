@@ -111,6 +111,7 @@ class FixFVMGas : public Fix {
   double coupling_partial[4];    // force x y z, clamped cells
   double coupling_total[4];
   bool coupling_summed;
+  void record_coupling_force(const double fsum[3]);
   const double *coupling_totals();
 
   std::vector<double> work_s;    // deposit buffer

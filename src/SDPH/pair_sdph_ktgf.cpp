@@ -825,22 +825,15 @@ void PairSDPHKTGF::check_time_step(double local_sound, double local_diffusion, d
     smallest_limit = dt_limit;
     smallest_limit_step = update->ntimestep;
   }
-  if (dt_check == DtCheck::ERROR)
-    error->all(FLERR,
-               "pair_style sdph/ktgf: timestep {} exceeds the time-step limit {} (sound {}, "
-               "diffusion {}) on step {}, {}",
-               update->dt, dt_limit, dt_sound, dt_diffusion, update->ntimestep,
-               limiting_atom_text());
-  if (!dt_warned) {
-    dt_warned = true;
-    const std::string where = limiting_atom_text();
-    if (comm->me == 0)
-      error->warning(FLERR,
-                     "pair_style sdph/ktgf: timestep {} exceeds the time-step limit {} (sound {}, "
-                     "diffusion {}) on step {}, {}; the steps over the limit are counted at the "
-                     "end of the run",
-                     update->dt, dt_limit, dt_sound, dt_diffusion, update->ntimestep, where);
-  }
+  if (dt_check == DtCheck::WARN && dt_warned) return;
+  const std::string excess = fmt::format(
+      "pair_style sdph/ktgf: timestep {} exceeds the time-step limit {} (sound {}, diffusion {}) "
+      "on step {}, {}",
+      update->dt, dt_limit, dt_sound, dt_diffusion, update->ntimestep, limiting_atom_text());
+  if (dt_check == DtCheck::ERROR) error->all(FLERR, excess);
+  dt_warned = true;
+  if (comm->me == 0)
+    error->warning(FLERR, excess + "; the steps over the limit are counted at the end of the run");
 }
 
 // collective: the atom with the smallest step over all ranks

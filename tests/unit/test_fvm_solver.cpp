@@ -60,6 +60,19 @@ double poiseuille_error(int ny, double *flow = nullptr, double *centre = nullptr
   return err;
 }
 
+// an inlet face at superficial velocity `base` with one patch [lo, hi) (first tangential
+// coordinate of the face) at velocity `jet`
+void inlet_with_patch(FaceBc &face, double base, double lo, double hi, double jet)
+{
+  face.type = Bc::inlet;
+  face.velocity = base;
+  InletPatch patch;
+  patch.lo[0] = lo;
+  patch.hi[0] = hi;
+  patch.velocity = jet;
+  face.patches.push_back(patch);
+}
+
 }    // namespace
 
 TEST(FvmSolver, PlanePoiseuilleProfileAndFlowRateWithinOnePercent)
@@ -94,13 +107,7 @@ TEST(FvmSolver, MassBalancePerStepWithMovingVoidage)
   b.h[0] = b.h[1] = 0.01;
   b.finalize();
   std::array<FaceBc, 6> bc;
-  bc[face_id(0, 0)].type = Bc::inlet;
-  bc[face_id(0, 0)].velocity = 0.1;
-  InletPatch jet;
-  jet.lo[0] = 0.04;
-  jet.hi[0] = 0.07;
-  jet.velocity = 1.0;
-  bc[face_id(0, 0)].patches.push_back(jet);
+  inlet_with_patch(bc[face_id(0, 0)], 0.1, 0.04, 0.07, 1.0);
   bc[face_id(0, 1)].type = Bc::outlet;
   GasProperties gas;
   gas.gravity[1] = -9.81;
@@ -332,13 +339,7 @@ TEST(FvmSolver, DirectCoarseSolveMatchesSweepsWithFewerIterations)
     b.nglobal[1] = b.n[1] = 44;
     b.h[0] = b.h[1] = 0.0114;
     std::array<FaceBc, 6> bc;
-    bc[face_id(1, 0)].type = Bc::inlet;
-    bc[face_id(1, 0)].velocity = 0.08;
-    InletPatch orifice;
-    orifice.lo[0] = 0.1368 - 0.0114;
-    orifice.hi[0] = 0.1368 + 0.0114;
-    orifice.velocity = 5.0;
-    bc[face_id(1, 0)].patches.push_back(orifice);
+    inlet_with_patch(bc[face_id(1, 0)], 0.08, 0.1368 - 0.0114, 0.1368 + 0.0114, 5.0);
     bc[face_id(1, 1)].type = Bc::outlet;
     GasProperties gas;
     gas.gravity[1] = -9.81;
