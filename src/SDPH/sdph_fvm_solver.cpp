@@ -8,19 +8,16 @@
 namespace sdph {
 namespace fvm {
 
-  namespace {
-    // Face value by the van Leer TVD scheme (second order in smooth regions) from the upwind
-    // (U), downwind (D) and far-upwind (UU) values: U + psi(r) (D - U) / 2 with
-    // psi(r) = (r + |r|) / (1 + |r|), r = (U - UU) / (D - U), written with one division,
-    // (a |d| + |a| d) / (|a| + |d|), a = U - UU, d = D - U (zero where a and d differ in sign).
-    double tvd_face(double uu, double up, double dn)
-    {
-      const double a = up - uu, d = dn - up;
-      const double den = std::fabs(a) + std::fabs(d);
-      if (den < 1e-300) return up;
-      return up + 0.5 * (a * std::fabs(d) + std::fabs(a) * d) / den;
-    }
-  }    // namespace
+  // U + psi(r) (D - U) / 2 with psi(r) = (r + |r|) / (1 + |r|), r = (U - UU) / (D - U),
+  // written with one division, (a |d| + |a| d) / (|a| + |d|), a = U - UU, d = D - U (zero
+  // where a and d differ in sign).
+  double tvd_face(double uu, double up, double dn)
+  {
+    const double a = up - uu, d = dn - up;
+    const double den = std::fabs(a) + std::fabs(d);
+    if (den < 1e-300) return up;
+    return up + 0.5 * (a * std::fabs(d) + std::fabs(a) * d) / den;
+  }
 
   void band_cholesky(std::vector<double> &a, int n, int band)
   {
@@ -375,7 +372,7 @@ namespace fvm {
   double GasSolver::assemble_momentum(int d, double dt, double &ref)
   {
     const Block &b = block;
-    const double V = b.cell_volume(), mu = gas.mu;
+    const double V = b.cell_volume();
     const int sd = b.stride[d];
     Stencil &m = mom[d];
     const std::vector<double> &ud = u[d];
@@ -393,13 +390,12 @@ namespace fvm {
           double sum_an = 0.0, net = 0.0, diag_fold = 0.0, b_fixed = 0.0, deferred = 0.0;
           for (int e = 0; e < b.dim; e++) {
             const int se = b.stride[e];
-            const double A = V / b.h[e], diffusion = mu * A / b.h[e];
+            const double A = V / b.h[e];
             double F[2], Dc[2];
+            viscous_coefficients(d, c, e, Dc);
             if (e == d) {
               F[1] = rho[c] * alpha[c] * 0.5 * (ud[c] + ud[c + sd]) * A;
               F[0] = rho[cw] * alpha[cw] * 0.5 * (ud[cw] + ud[c]) * A;
-              Dc[1] = alpha[c] * diffusion;
-              Dc[0] = alpha[cw] * diffusion;
             } else {
               const std::vector<double> &ue = u[e];
               const double ahi = 0.25 * (alpha[c] + alpha[cw] + alpha[c + se] + alpha[cw + se]);
@@ -408,8 +404,6 @@ namespace fvm {
               const double rhi = 0.5 * (re[c + se] + re[cw + se]), rlo = 0.5 * (re[c] + re[cw]);
               F[1] = rhi * ahi * 0.5 * (ue[c + se] + ue[cw + se]) * A;
               F[0] = rlo * alo * 0.5 * (ue[c] + ue[cw]) * A;
-              Dc[1] = ahi * diffusion;
-              Dc[0] = alo * diffusion;
             }
             net += F[1] - F[0];
             if (settings.second_order) {
@@ -441,6 +435,9 @@ namespace fvm {
                 } else if (gl < 0 || gl >= b.nglobal[e]) {
                   // tangential ghost beyond a face: no-slip wall / inlet mirror (-u), outlet (+u)
                   const Bc t = bc[face_id(e, gl < 0 ? 0 : 1)].type;
+                  const std::vector<double> &wall_mu = wall_viscosity[e];
+                  if (t == Bc::wall && !wall_mu.empty())    // wall functions: tau_w of the log law
+                    a = 0.5 * (alpha[c] * wall_mu[c] + alpha[cw] * wall_mu[cw]) * A / b.h[e];
                   diag_fold += (t == Bc::outlet) ? -a : a;
                   a = 0.0;
                 }
@@ -453,7 +450,7 @@ namespace fvm {
           const double bsrc = rho_face_old[d][c] * alpha_face_old[d][c] * V * u_old[d][c] / dt +
               alpha_face[d][c] * (p[cw] - p[c]) * V / b.h[d] +
               alpha_face[d][c] * rho_face[d][c] * gas.gravity[d] * V + drag_->s[d][c] + deferred +
-              b_fixed;
+              b_fixed + (settings.full_stress ? extra_stress_force(d, ijk) : 0.0);
           double nbsum = 0.0, nbabs = 0.0;
           for (int e = 0; e < b.dim; e++) {
             const int se = b.stride[e];
@@ -471,6 +468,93 @@ namespace fvm {
           dcoef[d][c] = alpha_face[d][c] * (V / b.h[d]) / denom;    // SIMPLEC
         }
     return res;
+  }
+
+  double GasSolver::edge_alpha_mu(int d, std::size_t c, int e, int s) const
+  {
+    const std::size_t cw = c - block.stride[d];
+    const int se = s == 1 ? block.stride[e] : -block.stride[e];
+    if (mu_eff.empty())
+      return 0.25 * (alpha[c] + alpha[cw] + alpha[c + se] + alpha[cw + se]) * gas.mu;
+    return 0.25 * (alpha_mu(c) + alpha_mu(cw) + alpha_mu(c + se) + alpha_mu(cw + se));
+  }
+
+  void GasSolver::viscous_coefficients(int d, std::size_t c, int e, double Dc[2]) const
+  {
+    const double area_over_h = block.cell_volume() / (block.h[e] * block.h[e]);
+    if (e == d) {
+      Dc[1] = alpha_mu(c) * area_over_h;
+      Dc[0] = alpha_mu(c - block.stride[d]) * area_over_h;
+    } else {
+      Dc[1] = edge_alpha_mu(d, c, e, 1) * area_over_h;
+      Dc[0] = edge_alpha_mu(d, c, e, 0) * area_over_h;
+    }
+  }
+
+  // T1-5 beyond div(alpha mu grad u_d): the normal stress alpha mu (du_d/dx_d - (2/3) div v)
+  // - (2/3) alpha rho k at the two cells of the face, and the transposed shear alpha mu
+  // du_e/dx_d on the edges along each e != d, all in flux form (PHYSICS.md 4, 7b).
+  double GasSolver::extra_stress_force(int d, const int ijk[3]) const
+  {
+    const Block &b = block;
+    const std::size_t c = b.idx(ijk[0], ijk[1], ijk[2]);
+    const int sd = b.stride[d];
+    const std::size_t cw = c - sd;
+    const double V = b.cell_volume();
+    auto normal_stress = [&](std::size_t q) {
+      double div = 0.0;
+      for (int e = 0; e < b.dim; e++) div += (u[e][q + b.stride[e]] - u[e][q]) / b.h[e];
+      const double dud = (u[d][q + sd] - u[d][q]) / b.h[d];
+      double t = alpha_mu(q) * (dud - (2.0 / 3.0) * div);
+      if (!turbulence_k.empty()) t -= (2.0 / 3.0) * alpha[q] * rho[q] * turbulence_k[q];
+      return t;
+    };
+    double force = 0.0;
+    const int gl = b.lo[d] + ijk[d];
+    // an outlet boundary face: zero normal gradient of the stress across it
+    if (b.periodic[d] || (gl > 0 && gl < b.nglobal[d]))
+      force += (normal_stress(c) - normal_stress(cw)) * V / b.h[d];
+    for (int e = 0; e < b.dim; e++) {
+      if (e == d) continue;
+      const int se = b.stride[e];
+      const std::vector<double> &ue = u[e];
+      const double high = edge_alpha_mu(d, c, e, 1) * (ue[c + se] - ue[cw + se]) / b.h[d];
+      const double low = edge_alpha_mu(d, c, e, 0) * (ue[c] - ue[cw]) / b.h[d];
+      force += (high - low) * V / b.h[e];
+    }
+    return force;
+  }
+
+  double GasSolver::stress_force(int d, int i, int j, int k) const
+  {
+    const Block &b = block;
+    const std::size_t c = b.idx(i, j, k);
+    const std::vector<double> &ud = u[d];
+    double force = 0.0;
+    for (int e = 0; e < b.dim; e++) {
+      const int se = b.stride[e];
+      double Dc[2];
+      viscous_coefficients(d, c, e, Dc);
+      force += Dc[1] * (ud[c + se] - ud[c]) - Dc[0] * (ud[c] - ud[c - se]);
+    }
+    const int ijk[3] = {i, j, k};
+    if (settings.full_stress) force += extra_stress_force(d, ijk);
+    return force;
+  }
+
+  void GasSolver::set_turbulence(const std::vector<double> &mu_eff_cells,
+                                 const std::vector<double> &k_cells)
+  {
+    mu_eff = mu_eff_cells;
+    turbulence_k = k_cells;
+    for (std::vector<double> *f : {&mu_eff, &turbulence_k})
+      if (!f->empty()) fill_cell_ghosts(*f);
+  }
+
+  void GasSolver::fill_cell_ghosts(std::vector<double> &cells)
+  {
+    ex.fill_halo(block, cells.data());
+    fill_bc(cells, Kind::scalar, -1);
   }
 
   void GasSolver::multiply(const Block &b, const Stencil &s, const std::vector<char> &mask,

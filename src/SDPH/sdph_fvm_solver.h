@@ -29,6 +29,10 @@
 namespace sdph {
 namespace fvm {
 
+  // Face value by the van Leer TVD scheme (second order in smooth regions) from the far-upwind
+  // (uu), upwind (up) and downwind (dn) values.
+  double tvd_face(double uu, double up, double dn);
+
   struct GasProperties {
     double rho = 1.225;       // kg/m3 (paper Table 2)
     double mu = 1.7895e-5;    // Pa s
@@ -47,6 +51,9 @@ namespace fvm {
     bool second_order = true;     // TVD deferred correction (false: pure upwind)
     bool multigrid = true;        // aggregation multigrid V-cycle as the CG preconditioner
     bool direct_coarse = true;    // its coarsest level solved directly (else by sweeps)
+    // full gas stress of T1-5 (transpose and -(2/3) div v terms, deferred); false: only the
+    // Laplacian part div(alpha mu grad v)
+    bool full_stress = true;
   };
 
   struct StepReport {
@@ -106,6 +113,20 @@ namespace fvm {
 
     // Halo exchange plus boundary-condition ghosts of every field.
     void update_ghosts();
+    // Turbulent gas (PHYSICS.md 7b): the effective viscosity mu_g + mu_t [Pa s] and k [m2/s2]
+    // of the owned cells (storage-indexed, the ghosts are filled here); the momentum then
+    // uses mu_eff in its stress and the -(2/3) alpha rho k term of T1-5.  Empty vectors:
+    // laminar (mu = gas.mu, k = 0).
+    void set_turbulence(const std::vector<double> &mu_eff_cells,
+                        const std::vector<double> &k_cells);
+    // Halo exchange plus zero-gradient boundary ghosts of a cell field.
+    void fill_cell_ghosts(std::vector<double> &cells);
+    // Viscous force div tau_g integrated over the control volume of face slot c of axis d
+    // face slot (i,j,k) of axis d [N] from the current fields (T1-5, with full_stress), the
+    // operator of the momentum assembly: the flux form on cell centres (normal stress) and
+    // cell edges (shear) makes the sum over a periodic box vanish to round-off.  Valid on
+    // interior and periodic faces (the assembly folds the boundary ghosts).
+    double stress_force(int d, int i, int j, int k) const;
     // Variable density: after setting rho on the owned cells (and FaceBc / InletPatch
     // density on the inlets), fill its ghosts and the face densities rho_face.
     void update_density();
@@ -147,6 +168,12 @@ namespace fvm {
     Exchange &ex;
 
     std::vector<double> alpha, alpha_old, p;
+    // turbulent gas: cell effective viscosity and k, with ghosts (empty: laminar)
+    std::vector<double> mu_eff, turbulence_k;
+    // wall functions: per axis e, the viscosity [Pa s] that gives the wall shear tau_w of the
+    // log law on the wall normal to e of each wall cell (tau_w = mu_w U / (h_e / 2)); empty:
+    // no-slip with mu_eff over the half cell
+    std::array<std::vector<double>, 3> wall_viscosity;
     std::array<std::vector<double>, 3> alpha_face, alpha_face_old, u, u_old;
     // gas density: cells (with ghosts) and faces, of this step and of the previous one; all
     // gas.rho unless variable_density (on return from step(), rho_old = rho)
@@ -185,6 +212,19 @@ namespace fvm {
     enum class Kind { scalar, pressure, pcorr, face_alpha, velocity };
     void fill_bc(std::vector<double> &f, Kind kind, int comp);
     double assemble_momentum(int d, double dt, double &ref);
+    // alpha_g mu_eff of cell c, and its mean over the four cells around the edge of face c of
+    // axis d at the side s (0 low, 1 high) of axis e != d
+    double alpha_mu(std::size_t c) const
+    {
+      return alpha[c] * (mu_eff.empty() ? gas.mu : mu_eff[c]);
+    }
+    double edge_alpha_mu(int d, std::size_t c, int e, int s) const;
+    // diffusion coefficients alpha mu A / h of the two faces along e of the control volume of
+    // face c of axis d (Dc[0] low, Dc[1] high)
+    void viscous_coefficients(int d, std::size_t c, int e, double Dc[2]) const;
+    // the part of stress_force beyond the Laplacian of the assembly (transpose, -(2/3) div v
+    // and -(2/3) rho k terms), explicit in each outer iteration
+    double extra_stress_force(int d, const int ijk[3]) const;
     // y = A x on the cells of mask (x's ghost layer already filled)
     static void multiply(const Block &b, const Stencil &s, const std::vector<char> &mask,
                          const std::vector<double> &x, std::vector<double> &y);

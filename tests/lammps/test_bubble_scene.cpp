@@ -442,6 +442,12 @@ run 10
 // solids) and one with gastol 1e-6 (10x tighter SIMPLEC) gave the same series to the last
 // digit at every sample, so the tolerance, one cell and one sample, is far above what
 // round-off or solver convergence changes; a change beyond it is a change of the model.
+// The full T1-5 gas stress (issue 16: transpose and -(2/3) div v terms, on by default) left
+// this series unchanged: D_e 0.0727671, 0.102908, 0.131183, 0.145534, 0.158592 m at 0.05 ..
+// 0.25 s and the detachment at 0.26 s with D_e 0.164733 m, the same digits as with the
+// Laplacian part only (main ddf3d9d); the thermo columns differ only in the SIMPLEC
+// residuals (1.29954e-08 -> 1.29972e-08 at 0.05 s).  The viscous stress of the gas, mu U / h^2
+// ~ 0.3 N/m^3, is some 1e-5 of the drag and pressure forces of the bed, so the pins stay.
 TEST(BubbleSceneRegression, Res2DiameterAndDetachmentAsReviewed)
 {
   const std::string series = scratch_dir("bubble_regression") + "/bubble.txt";
