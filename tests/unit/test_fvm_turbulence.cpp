@@ -3,12 +3,14 @@
 // its power law, the particle-laden decay against an RK4 integration of the ODE pair,
 // positivity at huge steps, mu_t, G_k, the T1-5 stress, the Simonin limits, wall functions,
 // inlet values and the validation of the constants.
+#include "sdph_fvm_kepsilon.h"
 #include "sdph_fvm_turbulence.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -432,4 +434,120 @@ TEST(FvmTurbulence, ConstantsValidation)
   KEpsilonConstants zero_c3;
   zero_c3.c_3 = 0.0;    // Simonin's eps term off is allowed
   EXPECT_EQ(validate_k_epsilon_constants(zero_c3), "");
+}
+
+// ---- the transport on the gas grid (sdph_fvm_kepsilon.h) ----
+
+namespace {
+
+// A 3-D periodic box of 3^3 cells at rest, gas fraction alpha_g, with k-epsilon transport.
+struct TurbulentBox {
+  fvm::Block b;
+  std::array<fvm::FaceBc, 6> bc;
+  fvm::GasProperties gas;
+  fvm::SolverSettings set;
+  fvm::SerialExchange ex;
+  std::unique_ptr<fvm::GasSolver> solver;
+  std::unique_ptr<fvm::KEpsilonTransport> turb;
+  TurbulentBox(double alpha_g, double k0, double eps0, const KEpsilonConstants &c)
+  {
+    for (int d = 0; d < 3; d++) {
+      b.nglobal[d] = b.n[d] = 3;
+      b.h[d] = 0.25;
+      b.periodic[d] = true;
+    }
+    solver = std::make_unique<fvm::GasSolver>(b, bc, gas, set, ex);
+    solver->set_gas_fraction(std::vector<double>(solver->block.size, alpha_g));
+    solver->keep_gas_fraction_as_previous();
+    turb =
+        std::make_unique<fvm::KEpsilonTransport>(*solver, c, fvm::TurbulenceInletSpec{}, k0, eps0);
+  }
+  // k and eps of cell (1, 2, 0), and checks that the field stayed uniform
+  TurbulenceState state() const
+  {
+    const fvm::Block &g = solver->block;
+    const std::size_t q = g.idx(1, 2, 0);
+    for (int i = 0; i < 3; i++) {
+      EXPECT_NEAR(turb->k[g.idx(i, 2 - i, i)], turb->k[q], 1e-12 * turb->k[q]);
+      EXPECT_NEAR(turb->eps[g.idx(2 - i, i, 1)], turb->eps[q], 1e-12 * turb->eps[q]);
+    }
+    return {turb->k[q], turb->eps[q]};
+  }
+};
+
+}    // namespace
+
+// Decaying homogeneous turbulence through the grid transport (no particles): eps/k is
+// linear in time for the power law, k/eps = (t0 + t)/n, so n is the inverse slope of a
+// least-squares line of k/eps against t (independent of t0).  Steps dt = 1e-3 k/eps to
+// t = 100 t0.  Measured: fitted n 1.088043 against 1.086957 (relative 1.0e-3, the
+// first-order bias of the step); tolerance 2 % (the issue's) and 3e-3.
+TEST(FvmKEpsilon, DecayInAPeriodicBoxFollowsPowerLaw)
+{
+  KEpsilonConstants c;
+  const double k0 = 1.5, eps0 = 0.8;
+  const double n_exact = 1 / (c.c_2 - 1), t0 = n_exact * k0 / eps0;
+  TurbulentBox box(1.0, k0, eps0, c);
+  double t = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int samples = 0, clips = 0;
+  while (t < 100 * t0) {
+    const TurbulenceState s = box.state();
+    const double dt = 1e-3 * s.k / s.eps;
+    const fvm::TurbulenceReport r = box.turb->step(dt, nullptr);
+    ASSERT_TRUE(r.converged);
+    clips += r.k_clips + r.eps_clips;
+    t += dt;
+    const TurbulenceState next = box.state();
+    const double y = next.k / next.eps;
+    sx += t, sy += y, sxx += t * t, sxy += t * y;
+    samples++;
+  }
+  const double slope = (samples * sxy - sx * sy) / (samples * sxx - sx * sx);
+  const double n_fit = 1 / slope;
+  std::printf("grid decay: fitted n %.6f, exact %.6f, relative error %.2e (%d steps)\n", n_fit,
+              n_exact, std::fabs(n_fit / n_exact - 1), samples);
+  EXPECT_GT(samples, 1000);
+  EXPECT_EQ(clips, 0);
+  EXPECT_NEAR(n_fit / n_exact, 1.0, 0.02);
+  EXPECT_NEAR(n_fit / n_exact, 1.0, 3e-3);
+}
+
+// The same box with a frozen uniform particle field (beta 2 kg/m3/s, alpha_s 0.02, rho_s
+// 1000: tau_F 10 s) deposited as ParticleTurbulenceSources, against the RK4 ODE pair with the
+// Simonin terms (converged to 1e-8), dt = 1e-4 s to t = 2 s.  Measured largest relative error
+// k 9.0e-4, eps 1.47e-3; tolerance 1 % (the issue's) and 5e-3.
+TEST(FvmKEpsilon, ParticleLadenDecayInAPeriodicBoxMatchesSimoninOde)
+{
+  KEpsilonConstants c;
+  const double beta = 2.0, alpha_s = 0.02, rho_s = 1000.0;
+  TurbulentBox box(1.0 - alpha_s, 1.0, 1.0, c);
+  fvm::ParticleTurbulenceSources particles;
+  particles.clear(box.solver->block);
+  std::fill(particles.beta.begin(), particles.beta.end(), beta);
+  std::fill(particles.solids_mass.begin(), particles.solids_mass.end(), alpha_s * rho_s);
+  const OdeParameters p{1.0 - alpha_s, box.gas.rho, beta, alpha_s, rho_s, c};
+  const OdeParameters dry{1.0, box.gas.rho, 0.0, 1.0, 1.0, c};
+  double worst_k = 0, worst_eps = 0;
+  int compared = 0;
+  for (int sample = 1; sample <= 4; sample++) {
+    for (int i = 0; i < 5000; i++) ASSERT_TRUE(box.turb->step(1e-4, &particles).converged);
+    const double t = 0.5 * sample;
+    double k = 1, eps = 1, k2 = 1, eps2 = 1, k_dry = 1, eps_dry = 1;
+    rk4(p, t, 4000 * sample, k, eps);
+    rk4(p, t, 8000 * sample, k2, eps2);
+    rk4(dry, t, 4000 * sample, k_dry, eps_dry);
+    ASSERT_NEAR(k / k2, 1.0, 1e-8);
+    EXPECT_LT(k, 0.9 * k_dry);    // the particles matter
+    const TurbulenceState s = box.state();
+    worst_k = std::fmax(worst_k, std::fabs(s.k / k - 1));
+    worst_eps = std::fmax(worst_eps, std::fabs(s.eps / eps - 1));
+    compared++;
+  }
+  std::printf("grid particle-laden decay: worst relative error k %.2e eps %.2e\n", worst_k,
+              worst_eps);
+  EXPECT_EQ(compared, 4);
+  EXPECT_LT(worst_k, 0.01);
+  EXPECT_LT(worst_eps, 0.01);
+  EXPECT_LT(worst_k, 5e-3);
+  EXPECT_LT(worst_eps, 5e-3);
 }

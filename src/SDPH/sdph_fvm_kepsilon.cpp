@@ -1,0 +1,342 @@
+// k-epsilon transport on the gas grid (PHYSICS.md section 7b); see sdph_fvm_kepsilon.h for
+// the discretisation and sdph_fvm_turbulence.h for the positivity argument.
+#include "sdph_fvm_kepsilon.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sdph {
+namespace fvm {
+
+  namespace {
+    // centre value of the velocity component i in cell q (mean of its two faces)
+    double centre_velocity(const GasSolver &s, int i, std::size_t q)
+    {
+      return 0.5 * (s.u[i][q] + s.u[i][q + s.block.stride[i]]);
+    }
+
+    // the side (0 low, 1 high) of the wall along e that cell ijk touches, or -1
+    int wall_side(const GasSolver &s, const int ijk[3], int e)
+    {
+      const Block &b = s.block;
+      if (b.periodic[e]) return -1;
+      const int gl = b.lo[e] + ijk[e];
+      if (gl == 0 && s.bc[face_id(e, 0)].type == Bc::wall) return 0;
+      if (gl == b.nglobal[e] - 1 && s.bc[face_id(e, 1)].type == Bc::wall) return 1;
+      return -1;
+    }
+
+    // tangential speed of the centre of cell q along the wall normal to e
+    double tangential_speed(const GasSolver &s, std::size_t q, int e)
+    {
+      double speed2 = 0.0;
+      for (int t = 0; t < s.block.dim; t++)
+        if (t != e) speed2 += centre_velocity(s, t, q) * centre_velocity(s, t, q);
+      return std::sqrt(speed2);
+    }
+
+    // wall shear of the wall along e of cell q: the tangential speed of the cell centre at
+    // y = h_e / 2 through the standard wall function
+    WallShear cell_wall_shear(const GasSolver &s, std::size_t q, int e, const KEpsilonConstants &c)
+    {
+      return wall_shear_stress(tangential_speed(s, q, e), 0.5 * s.block.h[e], s.rho[q], s.gas.mu,
+                               c);
+    }
+  }    // namespace
+
+  Tensor3 cell_velocity_gradient(const GasSolver &s, std::size_t c)
+  {
+    const Block &b = s.block;
+    Tensor3 g{};
+    for (int i = 0; i < b.dim; i++)
+      for (int j = 0; j < b.dim; j++) {
+        const int sj = b.stride[j];
+        if (i == j)
+          g[i][j] = (s.u[i][c + sj] - s.u[i][c]) / b.h[j];
+        else
+          g[i][j] =
+              (centre_velocity(s, i, c + sj) - centre_velocity(s, i, c - sj)) / (2.0 * b.h[j]);
+      }
+    return g;
+  }
+
+  KEpsilonTransport::KEpsilonTransport(GasSolver &solver, const KEpsilonConstants &constants,
+                                       const TurbulenceInletSpec &inlet_spec, double k0,
+                                       double eps0) :
+      s(solver),
+      c(constants), inlet(inlet_spec)
+  {
+    const std::size_t n = s.block.size;
+    k.assign(n, k0);
+    eps.assign(n, eps0);
+    mu_t.assign(n, 0.0);
+    alpha_prev = s.alpha;
+    rho_prev = s.rho;
+    sys.ap.assign(n, 1.0);
+    sys.rhs.assign(n, 0.0);
+    for (auto &a : sys.an) a.assign(n, 0.0);
+    work.assign(n, 0.0);
+    production.assign(n, 0.0);
+    wall_eps.assign(n, 0.0);
+    wall_cell.assign(n, 0);
+  }
+
+  void KEpsilonTransport::update_ghosts()
+  {
+    s.fill_cell_ghosts(k);
+    s.fill_cell_ghosts(eps);
+  }
+
+  void KEpsilonTransport::update_solver()
+  {
+    const Block &b = s.block;
+    std::vector<double> mu_eff(b.size, s.gas.mu);
+    for (int d = 0; d < b.dim; d++) s.wall_viscosity[d].assign(b.size, s.gas.mu);
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          mu_t[q] = turbulent_viscosity(s.rho[q], k[q], eps[q], c);
+          mu_eff[q] = effective_viscosity(s.gas.mu, mu_t[q]);
+          const int ijk[3] = {i, j, kk};
+          for (int e = 0; e < b.dim; e++) {
+            if (wall_side(s, ijk, e) < 0) continue;
+            // mu_w = tau_w y / U (mu_g on the laminar branch, where tau_w = mu_g U / y)
+            const double speed = tangential_speed(s, q, e);
+            const WallShear w = cell_wall_shear(s, q, e, c);
+            s.wall_viscosity[e][q] = speed > 0 ? w.tau_w * 0.5 * b.h[e] / speed : s.gas.mu;
+          }
+        }
+    s.fill_cell_ghosts(mu_t);
+    s.set_turbulence(mu_eff, k);
+  }
+
+  void KEpsilonTransport::cell_production()
+  {
+    const Block &b = s.block;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          production[q] = turbulence_production(mu_t[q], cell_velocity_gradient(s, q));
+        }
+  }
+
+  void KEpsilonTransport::wall_functions()
+  {
+    const Block &b = s.block;
+    std::fill(wall_cell.begin(), wall_cell.end(), 0);
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          const int ijk[3] = {i, j, kk};
+          double wall_production = 0.0, epsilon = 0.0;
+          for (int e = 0; e < b.dim; e++) {
+            if (wall_side(s, ijk, e) < 0) continue;
+            const double y = 0.5 * b.h[e];
+            const WallShear w = cell_wall_shear(s, q, e, c);
+            wall_cell[q] = 1;
+            wall_production += wall_cell_production(w, y, c);
+            epsilon = std::max(epsilon, wall_cell_epsilon(w.u_tau, y, c));
+          }
+          if (!wall_cell[q]) continue;
+          production[q] = wall_production;
+          // a wall cell at rest (u_tau = 0) keeps its eps: no wall value to impose
+          wall_eps[q] = epsilon > 0 ? epsilon : eps[q];
+        }
+  }
+
+  double KEpsilonTransport::inlet_value(bool is_k, int axis, int side, const int ijk[3]) const
+  {
+    const double speed = std::fabs(s.inlet_velocity(axis, side, ijk));
+    const TurbulenceState st = inlet_turbulence(inlet.intensity, speed, inlet.length, c);
+    return is_k ? st.k : st.eps;
+  }
+
+  // Row of cell q for phi = k (is_k) or eps: backward Euler, implicit upwind and central
+  // diffusion on the matrix, the deferred TVD correction on the right-hand side or (its
+  // negative part) on the diagonal, the sources split P - D phi (sdph_fvm_kepsilon.h).
+  void KEpsilonTransport::assemble(bool is_k, double dt, const ParticleTurbulenceSources *particles)
+  {
+    const Block &b = s.block;
+    const double V = b.cell_volume();
+    const std::vector<double> &phi = is_k ? k : eps;
+    const double sigma = is_k ? c.sigma_k : c.sigma_eps;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          const int ijk[3] = {i, j, kk};
+          for (auto &a : sys.an) a[q] = 0.0;
+          if (!is_k && wall_cell[q]) {    // eps of the wall function
+            sys.ap[q] = 1.0;
+            sys.rhs[q] = wall_eps[q];
+            continue;
+          }
+          TurbulenceCell cell;
+          cell.alpha_g = s.alpha[q];
+          cell.rho_g = s.rho[q];
+          cell.k = k[q];
+          cell.eps = wall_cell[q] ? wall_eps[q] : eps[q];
+          cell.production = production[q];
+          if (particles) {
+            // only the product alpha_s rho_s enters Simonin's terms (particle_damping_rate)
+            cell.beta = particles->beta[q];
+            cell.alpha_s = 1.0;
+            cell.rho_s = particles->solids_mass[q];
+          }
+          const KEpsilonSources src = k_epsilon_cell_sources(cell, c);
+          const LinearisedSource &ls = is_k ? src.k : src.eps;
+          double ap = s.alpha[q] * s.rho[q] * V / dt + V * ls.implicit_coefficient;
+          double rhs = alpha_prev[q] * rho_prev[q] * V * phi[q] / dt + V * ls.explicit_source;
+          double deferred = 0.0;
+          for (int e = 0; e < b.dim; e++)
+            for (int side = 0; side < 2; side++) {
+              const int o = side == 1 ? b.stride[e] : -b.stride[e];
+              const std::size_t f = side == 1 ? q + b.stride[e] : q;
+              const double flux = s.mass_flux(e, f);
+              const double out = side == 1 ? flux : -flux;    // kg/s out of the cell
+              const int gl = b.lo[e] + ijk[e] + (side == 1 ? 1 : -1);
+              if (!b.periodic[e] && (gl < 0 || gl >= b.nglobal[e])) {
+                const Bc type = s.bc[face_id(e, side)].type;
+                int face_ijk[3] = {i, j, kk};
+                face_ijk[e] = side == 1 ? b.n[e] : 0;
+                if (type == Bc::inlet && out < 0)
+                  rhs += -out * inlet_value(is_k, e, side, face_ijk);
+                else if (type == Bc::outlet && out < 0)
+                  rhs += -out * phi[q];    // backflow at zero gradient, lagged
+                else if (type != Bc::wall)
+                  ap += std::max(out, 0.0);
+                continue;
+              }
+              const std::size_t nb = q + o;
+              const double mu_face = s.gas.mu + 0.5 * (mu_t[q] + mu_t[nb]) / sigma;
+              const double D = s.alpha_face[e][f] * mu_face * V / (b.h[e] * b.h[e]);
+              sys.an[2 * e + side][q] = D + std::max(-out, 0.0);
+              ap += D + std::max(out, 0.0);
+              if (s.settings.second_order) {
+                const double up = out > 0 ? phi[q] : phi[nb];
+                const double high = out > 0 ? tvd_face(phi[q - o], phi[q], phi[nb])
+                                            : tvd_face(phi[nb + o], phi[nb], phi[q]);
+                deferred -= out * (high - up);
+              }
+            }
+          // Patankar: a negative correction is a sink, onto the diagonal with the lagged phi
+          if (deferred >= 0)
+            rhs += deferred;
+          else
+            ap += -deferred / std::max(phi[q], floor);
+          sys.ap[q] = ap;
+          sys.rhs[q] = rhs;
+        }
+  }
+
+  // Jacobi iterations from the field in phi: every iterate is (rhs + sum a_nb phi_nb) / a_p
+  // with non-negative terms, so phi stays non-negative; the same arithmetic on any split of
+  // the grid over ranks.
+  int KEpsilonTransport::solve(std::vector<double> &phi, bool &converged)
+  {
+    const Block &b = s.block;
+    converged = false;
+    int it = 0;
+    while (it < max_iterations) {
+      it++;
+      s.fill_cell_ghosts(phi);
+      double change = 0.0, scale = 0.0;
+      for (int kk = 0; kk < b.n[2]; kk++)
+        for (int j = 0; j < b.n[1]; j++)
+          for (int i = 0; i < b.n[0]; i++) {
+            const std::size_t q = b.idx(i, j, kk);
+            double v = sys.rhs[q];
+            for (int e = 0; e < b.dim; e++)
+              v += sys.an[2 * e][q] * phi[q - b.stride[e]] +
+                  sys.an[2 * e + 1][q] * phi[q + b.stride[e]];
+            v /= sys.ap[q];
+            work[q] = v;
+            change = std::max(change, std::fabs(v - phi[q]));
+            scale = std::max(scale, std::fabs(v));
+          }
+      for (int kk = 0; kk < b.n[2]; kk++)
+        for (int j = 0; j < b.n[1]; j++)
+          for (int i = 0; i < b.n[0]; i++) {
+            const std::size_t q = b.idx(i, j, kk);
+            phi[q] = work[q];
+          }
+      change = s.ex.max(change);
+      scale = s.ex.max(scale);
+      if (!(change > tolerance * scale)) {
+        converged = std::isfinite(change);
+        break;
+      }
+    }
+    return it;
+  }
+
+  int KEpsilonTransport::clip(std::vector<double> &phi)
+  {
+    const Block &b = s.block;
+    double count = 0.0;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          if (phi[q] > 0 && std::isfinite(phi[q])) continue;
+          phi[q] = floor;
+          count += 1.0;
+        }
+    s.ex.sum(&count, 1);
+    return static_cast<int>(count);
+  }
+
+  TurbulenceReport KEpsilonTransport::step(double dt, const ParticleTurbulenceSources *particles)
+  {
+    TurbulenceReport rep;
+    update_ghosts();
+    cell_production();
+    wall_functions();
+    // both rows from the lagged k and eps, then both solves
+    assemble(true, dt, particles);
+    std::vector<double> k_new = k;
+    bool converged_k = false, converged_eps = false;
+    rep.iterations_k = solve(k_new, converged_k);
+    assemble(false, dt, particles);
+    std::vector<double> eps_new = eps;
+    rep.iterations_eps = solve(eps_new, converged_eps);
+    rep.converged = converged_k && converged_eps;
+    rep.k_clips = clip(k_new);
+    rep.eps_clips = clip(eps_new);
+    k.swap(k_new);
+    eps.swap(eps_new);
+    alpha_prev = s.alpha;
+    rho_prev = s.rho;
+    update_ghosts();
+    update_solver();
+    return rep;
+  }
+
+  double KEpsilonTransport::local_kinetic_energy() const
+  {
+    const Block &b = s.block;
+    double e = 0.0;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          e += s.alpha[q] * s.rho[q] * k[q] * b.cell_volume();
+        }
+    return e;
+  }
+
+  double KEpsilonTransport::local_max_viscosity_ratio() const
+  {
+    const Block &b = s.block;
+    double r = 0.0;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) r = std::max(r, mu_t[b.idx(i, j, kk)] / s.gas.mu);
+    return r;
+  }
+
+}    // namespace fvm
+}    // namespace sdph
