@@ -43,6 +43,7 @@
 #include "fvm_mpi_exchange.h"
 #include "sdph_drag.h"
 #include "sdph_fvm_energy.h"
+#include "sdph_fvm_kepsilon.h"
 #include "sdph_fvm_solver.h"
 #include "sdph_grains.h"
 #include "sdph_heat.h"
@@ -64,6 +65,8 @@ namespace {
 constexpr int kVectorSize = 17;            // elements 1-17
 constexpr int kEnergyVectorSize = 6;       // 18-23: energy yes (0 otherwise)
 constexpr int kUnconvergedElement = 23;    // 24: gas steps whose SIMPLEC stopped unconverged
+constexpr int kTurbulenceElement = 24;     // 25-28: turbulence kepsilon (0 otherwise)
+constexpr int kTurbulenceVectorSize = 4;
 }    // namespace
 
 // one coupled particle in a coupling pass (couple)
@@ -106,7 +109,7 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = kUnconvergedElement + 1;
+  size_vector = kTurbulenceElement + kTurbulenceVectorSize;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
@@ -114,6 +117,7 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
   if (set.vtk_every > 0) vtk = std::make_unique<sdph::fvm::GasVtkWriter>(set.vtk_prefix);
   create_grid();
   create_energy();
+  create_turbulence();
 
   FixFVMGas::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -307,11 +311,13 @@ void FixFVMGas::follow_decomposition()
   const auto bounds = cell_bounds();
   if (bounds == grid_bounds) return;
   require_ghost_width(bounds, true);    // before the gather: the old grid stays usable
-  const std::vector<double> state =
-      sdph::fvm::gather_gas_state(*solver, energy_eq.get(), set.ideal_gas, record, world, true);
+  const std::vector<double> state = sdph::fvm::gather_gas_state(
+      *solver, energy_eq.get(), set.ideal_gas, record, world, true, turbulence.get());
+  turbulence.reset();
   create_grid();
   energy_eq.reset();
   create_energy();
+  create_turbulence();
   load_state(state.data());
 }
 
@@ -422,6 +428,55 @@ void FixFVMGas::create_grid()
                  p + 1, kFaceNames[face]);
   }
   update_inlets(true);    // variables are evaluated on the gas steps (they may not exist yet)
+}
+
+// turbulence kepsilon: k and eps from turbulence/initial, mu_eff handed to the solver
+void FixFVMGas::create_turbulence()
+{
+  if (!set.kepsilon) return;
+  turbulence = std::make_unique<sdph::fvm::KEpsilonTransport>(
+      *solver, set.k_eps, set.turbulence_inlet, set.k_initial, set.eps_initial);
+  turbulence->update_solver();
+  particle_turbulence.clear(solver->block);
+  if (vtk) vtk->set_turbulence(turbulence.get());
+}
+
+// Pi_k, Pi_eps: beta (K = beta V_s / alpha_s per particle) and alpha_s rho_s per cell, with
+// the cell weights of the coupling; the ghosts are summed into their owners in advance_gas
+void FixFVMGas::deposit_turbulence_sources(std::size_t npc)
+{
+  const Block &b = solver->block;
+  const double vcell = b.cell_volume();
+  std::fill(particle_turbulence.beta.begin(), particle_turbulence.beta.end(), 0.0);
+  std::fill(particle_turbulence.solids_mass.begin(), particle_turbulence.solids_mass.end(), 0.0);
+  for (std::size_t n = 0; n < npc; n++) {
+    const ParticleCoupling &pc = pcs[n];
+    const double kfull =
+        sdph::particle_drag_coefficient(pc.beta, pc.vs, sdph::particle_solids_fraction(pc.alpha_g));
+    sdph::fvm::deposit_cell(b, pc.st, kfull / vcell, particle_turbulence.beta);
+    sdph::fvm::deposit_cell(b, pc.st, atom->rmass[pc.i] / vcell, particle_turbulence.solids_mass);
+  }
+}
+
+// k and eps over the gas step just solved (sdph_fvm_kepsilon.h), with the particles of the
+// coupling (two-way coupling only: one-way particles do not act on the gas)
+void FixFVMGas::advance_turbulence(double dt_gas)
+{
+  const Block &b = solver->block;
+  const bool particles = set.two_way;
+  if (particles) {
+    double *fields[2] = {particle_turbulence.beta.data(), particle_turbulence.solids_mass.data()};
+    exchange->add_halo(b, fields, 2);
+  }
+  const sdph::fvm::TurbulenceReport tr =
+      turbulence->step(dt_gas, particles ? &particle_turbulence : nullptr);
+  turbulence_clips[0] += tr.k_clips;
+  turbulence_clips[1] += tr.eps_clips;
+  if (!tr.converged && comm->me == 0)
+    error->warning(FLERR,
+                   "fix fvm/gas: turbulence kepsilon: the k or eps solve stopped at {} / {} "
+                   "iterations at step {}",
+                   tr.iterations_k, tr.iterations_eps, update->ntimestep);
 }
 
 void FixFVMGas::create_energy()
@@ -800,6 +855,7 @@ void FixFVMGas::deposit_drag(std::size_t npc)
     for (int d = 0; d < b.dim; d++) ks[d] = pc.k * pc.vstar[d];
     sdph::fvm::deposit_faces(b, pc.st, pc.k, drag.k, ks, drag.s);
   }
+  if (turbulence) deposit_turbulence_sources(npc);
 }
 
 // Gas-solids heat (energy yes): Q = G (T_g - T_s) [W] into particle i, with G = h_gs V_s /
@@ -913,6 +969,7 @@ void FixFVMGas::advance_gas()
       error->all(FLERR, "fix fvm/gas: non-finite gas temperature after the energy step at step {}",
                  step);
   }
+  if (turbulence) advance_turbulence(dt_gas);
   gas_steps_this_run++;
   if (!r.converged) {
     record.unconverged_steps++;
@@ -1063,6 +1120,7 @@ double FixFVMGas::compute_vector(int n)
       return coupling_totals()[3];
     default:
       if (n == kUnconvergedElement) return static_cast<double>(record.unconverged_steps);
+      if (n >= kTurbulenceElement) return turbulence_vector(n - kTurbulenceElement);
       return n >= kVectorSize ? energy_vector(n - kVectorSize) : 0.0;
   }
 }
@@ -1113,10 +1171,31 @@ double FixFVMGas::energy_vector(int n)
   }
 }
 
+// Thermo outputs of turbulence kepsilon (vector elements 25-28, doc/fix_fvm_gas.rst).
+double FixFVMGas::turbulence_vector(int n)
+{
+  if (!turbulence) return 0.0;
+  switch (n) {
+    case 0:    // cells of k clipped so far
+    case 1:    // ... of eps
+      return turbulence_clips[n];
+    case 2: {    // turbulent kinetic energy of the gas sum alpha rho k V [J]
+      const double e = turbulence->local_kinetic_energy();
+      double t = 0.0;
+      MPI_Allreduce(&e, &t, 1, MPI_DOUBLE, MPI_SUM, world);
+      return t;
+    }
+    case 3:    // max mu_t / mu_g
+      return exchange->max(turbulence->local_max_viscosity_ratio());
+    default:
+      return 0.0;
+  }
+}
+
 void FixFVMGas::write_restart(FILE *fp)
 {
-  const std::vector<double> list =
-      sdph::fvm::gather_gas_state(*solver, energy_eq.get(), set.ideal_gas, record, world, false);
+  const std::vector<double> list = sdph::fvm::gather_gas_state(
+      *solver, energy_eq.get(), set.ideal_gas, record, world, false, turbulence.get());
   if (comm->me == 0) {
     const int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -1131,7 +1210,17 @@ void FixFVMGas::restart(char *buf)
 
 void FixFVMGas::load_state(const double *list)
 {
-  if (!sdph::fvm::load_gas_state(*solver, energy_eq.get(), set.ideal_gas, list, comm->me, record))
+  const bool turbulent_state = sdph::fvm::gas_state_is_turbulent(list);
+  if (turbulent_state && !turbulence)
+    error->all(FLERR,
+               "fix fvm/gas: the restart file holds a turbulence kepsilon state, but this fix "
+               "is laminar (give turbulence kepsilon)");
+  if (!turbulent_state && turbulence)
+    error->all(FLERR,
+               "fix fvm/gas: turbulence kepsilon, but the restart file holds a laminar gas "
+               "state (no k and eps to continue from)");
+  if (!sdph::fvm::load_gas_state(*solver, energy_eq.get(), set.ideal_gas, list, comm->me, record,
+                                 turbulence.get()))
     error->all(FLERR,
                "fix fvm/gas: restart file has a different grid (or other energy / rho/g ideal "
                "settings)");

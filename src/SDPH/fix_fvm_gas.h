@@ -90,6 +90,11 @@ class FixFVMGas : public Fix {
   std::unique_ptr<sdph::fvm::Exchange> exchange;
   std::unique_ptr<sdph::fvm::GasSolver> solver;
   std::unique_ptr<sdph::fvm::GasEnergy> energy_eq;
+  // turbulence kepsilon (nullptr: laminar), the particles' beta and alpha_s rho_s per cell
+  // for its Pi_k, Pi_eps, and the clips of k and eps since the fix was made
+  std::unique_ptr<sdph::fvm::KEpsilonTransport> turbulence;
+  sdph::fvm::ParticleTurbulenceSources particle_turbulence;
+  double turbulence_clips[2] = {0.0, 0.0};
   std::unique_ptr<sdph::fvm::GasVtkWriter> vtk;
   std::array<std::vector<int>, 3> grid_bounds;    // the cells of each rank the grid was made with
   sdph::fvm::GasRunRecord record;
@@ -152,6 +157,10 @@ class FixFVMGas : public Fix {
 
   void create_grid();
   void create_energy();
+  void create_turbulence();
+  void advance_turbulence(double dt_gas);
+  void deposit_turbulence_sources(std::size_t npc);
+  double turbulence_vector(int n);
   // the cells of each rank along each axis, from the subdomain split (comm->xsplit, ...)
   std::array<std::vector<int>, 3> cell_bounds() const;
   void require_ghost_width(const std::array<std::vector<int>, 3> &bounds, bool rebalanced) const;

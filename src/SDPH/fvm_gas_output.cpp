@@ -24,6 +24,7 @@
 #include "fvm_gas_output.h"
 
 #include "sdph_fvm_energy.h"
+#include "sdph_fvm_kepsilon.h"
 #include "sdph_fvm_solver.h"
 
 #include "fmt/format.h"
@@ -43,7 +44,7 @@ namespace fvm {
     };
 
     // The fields of the state, in the order of the list.
-    std::vector<FieldRef> state_fields(GasSolver &s, GasEnergy *e, bool ideal)
+    std::vector<FieldRef> state_fields(GasSolver &s, GasEnergy *e, bool ideal, KEpsilonTransport *t)
     {
       std::vector<FieldRef> r = {{&s.alpha_old, -1}, {&s.p, -1}};
       for (int d = 0; d < s.block.dim; d++) {
@@ -60,6 +61,8 @@ namespace fvm {
         r.push_back({&s.rho_old, -1});
         r.push_back({&e->rho_prev, -1});
       }
+      if (t)
+        for (auto *f : {&t->k, &t->eps, &t->alpha_prev, &t->rho_prev}) r.push_back({f, -1});
       return r;
     }
     constexpr int kEnergyScalars = 2;    // after the fields: heat to the solids, boundary heat
@@ -95,11 +98,11 @@ namespace fvm {
 
   std::vector<double> gather_gas_state(GasSolver &s, GasEnergy *energy, bool ideal_gas,
                                        const GasRunRecord &record, MPI_Comm world,
-                                       bool on_every_rank)
+                                       bool on_every_rank, KEpsilonTransport *turbulence)
   {
     const Block &b = s.block;
     const std::size_t gsize = global_slots(b);
-    const auto fields = state_fields(s, energy, ideal_gas);
+    const auto fields = state_fields(s, energy, ideal_gas, turbulence);
     std::vector<double> mine;
     for (std::size_t q = 0; q < fields.size(); q++)
       for_each_owned_slot(b, fields[q].axis, [&](std::size_t c, std::size_t gi) {
@@ -139,7 +142,7 @@ namespace fvm {
     list[0] = b.nglobal[0];
     list[1] = b.nglobal[1];
     list[2] = b.nglobal[2];
-    list[3] = b.dim;
+    list[3] = b.dim + (turbulence ? kTurbulentStateFlag : 0);
     list[4] = record.have_state ? 1.0 : 0.0;
     list[5] = static_cast<double>(record.last_gas_step);
     list[6] = record.mass_in_total;
@@ -157,12 +160,14 @@ namespace fvm {
   }
 
   bool load_gas_state(GasSolver &s, GasEnergy *energy, bool ideal_gas, const double *list, int me,
-                      GasRunRecord &record)
+                      GasRunRecord &record, KEpsilonTransport *turbulence)
   {
     const Block &b = s.block;
-    const auto fields = state_fields(s, energy, ideal_gas);
+    const auto fields = state_fields(s, energy, ideal_gas, turbulence);
+    const int dim = static_cast<int>(list[3]) % kTurbulentStateFlag;
     if (static_cast<int>(list[0]) != b.nglobal[0] || static_cast<int>(list[1]) != b.nglobal[1] ||
-        static_cast<int>(list[2]) != b.nglobal[2] || static_cast<int>(list[3]) != b.dim ||
+        static_cast<int>(list[2]) != b.nglobal[2] || dim != b.dim ||
+        gas_state_is_turbulent(list) != (turbulence != nullptr) ||
         static_cast<std::size_t>(list[8]) != fields.size())
       return false;
     record.have_state = list[4] != 0.0;
@@ -198,6 +203,10 @@ namespace fvm {
     }
     s.update_ghosts();
     for (int d = 0; d < b.dim; d++) ex.fill_halo(b, s.u_old[d].data());
+    if (turbulence) {    // mu_t, mu_eff and the wall viscosity of the loaded k, eps and u
+      turbulence->update_ghosts();
+      turbulence->update_solver();
+    }
     return true;
   }
 
@@ -257,6 +266,11 @@ namespace fvm {
     scalar("alpha_g", s.alpha);
     scalar("pressure", s.p);
     if (energy) scalar("temperature", energy->T);
+    if (turbulence_) {
+      scalar("k", turbulence_->k);
+      scalar("epsilon", turbulence_->eps);
+      scalar("mu_t", turbulence_->mu_t);
+    }
     fmt::print(fp,
                "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" "
                "format=\"ascii\">\n");
@@ -287,12 +301,16 @@ namespace fvm {
                "byte_order=\"LittleEndian\">\n<PImageData WholeExtent=\"0 {} 0 {} 0 {}\" "
                "GhostLevel=\"0\" Origin=\"{} {} {}\" Spacing=\"{} {} {}\">\n<PCellData "
                "Scalars=\"alpha_g\" Vectors=\"velocity\">\n<PDataArray type=\"Float64\" "
-               "Name=\"alpha_g\"/>\n<PDataArray type=\"Float64\" Name=\"pressure\"/>\n{}"
+               "Name=\"alpha_g\"/>\n<PDataArray type=\"Float64\" Name=\"pressure\"/>\n{}{}"
                "<PDataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
                "</PCellData>\n",
                b.nglobal[0], b.nglobal[1], b.nglobal[2], b.origin[0], b.origin[1], b.origin[2],
                b.h[0], b.h[1], h2,
-               energy ? "<PDataArray type=\"Float64\" Name=\"temperature\"/>\n" : "");
+               energy ? "<PDataArray type=\"Float64\" Name=\"temperature\"/>\n" : "",
+               turbulence_ ? "<PDataArray type=\"Float64\" Name=\"k\"/>\n<PDataArray "
+                             "type=\"Float64\" Name=\"epsilon\"/>\n<PDataArray "
+                             "type=\"Float64\" Name=\"mu_t\"/>\n"
+                           : "");
     for (int r = 0; r < nprocs; r++)
       fmt::print(fp, "<Piece Extent=\"{} {} {} {} {} {}\" Source=\"{}\"/>\n", all[6 * r],
                  all[6 * r + 1], all[6 * r + 2], all[6 * r + 3], all[6 * r + 4], all[6 * r + 5],

@@ -38,6 +38,7 @@ namespace fvm {
   class Exchange;
   class GasEnergy;
   class GasSolver;
+  class KEpsilonTransport;
 
   // What fix fvm/gas keeps from gas step to gas step besides the fields, saved with them.
   struct GasRunRecord {
@@ -55,15 +56,23 @@ namespace fvm {
   // The gas state as one list: a header (grid, record), every field over global slots of
   // (N0+1) x (N1+1) x (N2+1) (cells use [0,N), faces [0,N] along their axis, as fix
   // ttm/grid does), the energy scalars.  On rank 0 only (restart files) or on every rank (a
-  // repartition after balance).  Collective.
+  // repartition after balance).  With k-epsilon turbulence the fields k, eps and their cell
+  // masses follow, and the header's dimension element carries kTurbulentStateFlag (a laminar
+  // list is as before, so laminar restarts of older versions stay readable).  Collective.
   std::vector<double> gather_gas_state(GasSolver &solver, GasEnergy *energy, bool ideal_gas,
                                        const GasRunRecord &record, MPI_Comm world,
-                                       bool on_every_rank);
-  // Each rank takes its own block of such a list (the fields' ghosts refilled).  Returns
-  // false, changing nothing, when the list is of another grid or other energy / ideal-gas
-  // settings.
+                                       bool on_every_rank, KEpsilonTransport *turbulence = nullptr);
+  // Each rank takes its own block of such a list (the fields' ghosts refilled; the
+  // turbulence hands mu_eff to the solver again).  Returns false, changing nothing, when the
+  // list is of another grid or other energy / ideal-gas / turbulence settings.
   bool load_gas_state(GasSolver &solver, GasEnergy *energy, bool ideal_gas, const double *list,
-                      int me, GasRunRecord &record);
+                      int me, GasRunRecord &record, KEpsilonTransport *turbulence = nullptr);
+  constexpr int kTurbulentStateFlag = 100;
+  // Whether a gas state list holds k-epsilon fields.
+  inline bool gas_state_is_turbulent(const double *list)
+  {
+    return static_cast<int>(list[3]) >= kTurbulentStateFlag;
+  }
 
   // VTK output: every rank writes its owned cells as one .vti piece; rank 0 writes the .pvti
   // that assembles them and the .pvd time series.  Returns the name of a file that could not
@@ -71,12 +80,15 @@ namespace fvm {
   class GasVtkWriter {
    public:
     explicit GasVtkWriter(std::string prefix) : prefix_(std::move(prefix)) {}
+    // k-epsilon: k, eps and mu_t of each cell in the files too (nullptr: laminar)
+    void set_turbulence(const KEpsilonTransport *turbulence) { turbulence_ = turbulence; }
     std::string write(const GasSolver &solver, const GasEnergy *energy, std::int64_t step,
                       double time, MPI_Comm world);
     const std::string &prefix() const { return prefix_; }
 
    private:
     std::string prefix_;
+    const KEpsilonTransport *turbulence_ = nullptr;
     std::vector<std::pair<double, std::string>> series_;
     std::string write_piece(const GasSolver &solver, const GasEnergy *energy, std::int64_t step,
                             int rank, const int extent[6]) const;

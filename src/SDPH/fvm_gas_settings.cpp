@@ -79,6 +79,7 @@ namespace fvm {
       bool by_size_ = false;
       double cell_size_[3] = {0.0, 0.0, 0.0};
       std::string first_energy_keyword_;
+      std::string first_turbulence_keyword_;
 
       void need(int count, const std::string &kw) const
       {
@@ -118,7 +119,9 @@ namespace fvm {
       bool closure_keyword(const std::string &kw);
       bool energy_keyword(const std::string &kw);
       bool thermal_keyword(const std::string &kw);
+      bool turbulence_keyword(const std::string &kw);
       void check_grid();
+      void check_turbulence();
       void check_patches() const;
       void check_dp() const;
       void check_energy() const;
@@ -410,6 +413,75 @@ namespace fvm {
       return true;
     }
 
+    // turbulence laminar | kepsilon, turbulence/inlet I l, turbulence/constants C_mu C_1 C_2
+    // sigma_k sigma_eps C_3, turbulence/wall kappa E, turbulence/initial k eps
+    bool Parser::turbulence_keyword(const std::string &kw)
+    {
+      if (kw == "turbulence") {
+        need(1, kw);
+        const std::string v = value(1);
+        if (v != "laminar" && v != "kepsilon")
+          error_->all(FLERR, kCommand + ": turbulence must be laminar or kepsilon, not {}", v);
+        s_.kepsilon = v == "kepsilon";
+        iarg_ += 2;
+        return true;
+      }
+      const std::pair<const char *, int> keywords[] = {{"turbulence/inlet", 2},
+                                                       {"turbulence/constants", 6},
+                                                       {"turbulence/wall", 2},
+                                                       {"turbulence/initial", 2}};
+      int count = 0;
+      for (const auto &[name, values] : keywords)
+        if (kw == name) count = values;
+      if (count == 0) return false;
+      if (first_turbulence_keyword_.empty()) first_turbulence_keyword_ = kw;
+      need(count, kw);
+      double v[6];
+      for (int k = 0; k < count; k++) v[k] = number(k + 1);
+      if (kw == "turbulence/inlet") {
+        const std::string why = sdph::validate_turbulence_inlet(v[0], v[1]);
+        if (!why.empty()) error_->all(FLERR, kCommand + ": turbulence/inlet: {}", why);
+        s_.turbulence_inlet = {v[0], v[1]};
+      } else if (kw == "turbulence/constants") {
+        sdph::KEpsilonConstants &c = s_.k_eps;
+        c.c_mu = v[0], c.c_1 = v[1], c.c_2 = v[2], c.sigma_k = v[3], c.sigma_eps = v[4];
+        c.c_3 = v[5];
+      } else if (kw == "turbulence/wall") {
+        s_.k_eps.kappa = v[0];
+        s_.k_eps.wall_e = v[1];
+      } else {
+        s_.k_initial = positive(1, "turbulence/initial k");
+        s_.eps_initial = positive(2, "turbulence/initial eps");
+      }
+      iarg_ += count + 1;
+      return true;
+    }
+
+    // the turbulence keywords need turbulence kepsilon; the model needs 2 cells per axis
+    void Parser::check_turbulence()
+    {
+      if (!s_.kepsilon) {
+        if (!first_turbulence_keyword_.empty())
+          error_->all(FLERR, kCommand + ": keyword {} needs turbulence kepsilon",
+                      first_turbulence_keyword_);
+        return;
+      }
+      const std::string why = sdph::validate_k_epsilon_constants(s_.k_eps);
+      if (!why.empty())
+        error_->all(FLERR, kCommand + ": turbulence/constants or turbulence/wall: {}", why);
+      for (int d = 0; d < dim_; d++)
+        if (s_.ncells[d] < 2)
+          error_->all(FLERR,
+                      kCommand +
+                          ": turbulence kepsilon needs at least 2 cells along {} (the wall "
+                          "functions and the velocity gradients of G_k)",
+                      "xyz"[d]);
+      // the inlet relation eps = C_mu^(3/4) k^(3/2) / l for the initial k (PHYSICS.md 7b)
+      if (!(s_.eps_initial > 0.0))
+        s_.eps_initial = std::pow(s_.k_eps.c_mu, 0.75) * std::pow(s_.k_initial, 1.5) /
+            s_.turbulence_inlet.length;
+    }
+
     // the grid must cover the box exactly
     void Parser::check_grid()
     {
@@ -525,13 +597,14 @@ namespace fvm {
           if (kw == old_name)
             error_->all(FLERR, kCommand + ": keyword {} is now spelled {}", old_name, new_name);
         if (!grid_keyword(kw) && !solver_keyword(kw) && !boundary_keyword(kw) &&
-            !closure_keyword(kw) && !energy_keyword(kw))
+            !closure_keyword(kw) && !energy_keyword(kw) && !turbulence_keyword(kw))
           error_->all(FLERR, kCommand + ": unknown keyword {}", kw);
       }
       check_grid();
       check_patches();
       check_dp();
       check_energy();
+      check_turbulence();
       return s_;
     }
 

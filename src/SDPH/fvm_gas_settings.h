@@ -27,6 +27,8 @@
 
 #include "sdph_drag.h"
 #include "sdph_fvm_grid.h"
+#include "sdph_fvm_kepsilon.h"
+#include "sdph_fvm_turbulence.h"
 #include "sdph_heat.h"
 
 #include <array>
@@ -111,6 +113,13 @@ namespace fvm {
     int heat_groupbit = 0;     // heat/group (0: every particle of the fix group)
     bool ideal_gas = false;    // rho/g ideal p_ref M
     double p_ref = 0.0, molar_mass = 0.0;
+
+    // gas turbulence (PHYSICS.md 7b; doc/fix_fvm_gas.rst "Turbulence")
+    bool kepsilon = false;                   // turbulence kepsilon (else laminar)
+    sdph::KEpsilonConstants k_eps;           // turbulence/constants, turbulence/wall
+    TurbulenceInletSpec turbulence_inlet;    // turbulence/inlet I l
+    double k_initial = 1e-6;                 // turbulence/initial k eps [m2/s2, m2/s3]
+    double eps_initial = -1.0;               // <= 0: C_mu^(3/4) k^(3/2) / l of the inlet l
   };
 
   // Parse the keywords of `fix ID group fvm/gas ...` (arg[3..narg)) and check them against

@@ -96,8 +96,7 @@ namespace fvm {
       for (int j = 0; j < b.n[1]; j++)
         for (int i = 0; i < b.n[0]; i++) {
           const std::size_t q = b.idx(i, j, kk);
-          mu_t[q] = turbulent_viscosity(s.rho[q], k[q], eps[q], c);
-          mu_eff[q] = effective_viscosity(s.gas.mu, mu_t[q]);
+          mu_eff[q] = effective_viscosity(s.gas.mu, turbulent_viscosity(s.rho[q], k[q], eps[q], c));
           const int ijk[3] = {i, j, kk};
           for (int e = 0; e < b.dim; e++) {
             if (wall_side(s, ijk, e) < 0) continue;
@@ -107,7 +106,7 @@ namespace fvm {
             s.wall_viscosity[e][q] = speed > 0 ? w.tau_w * 0.5 * b.h[e] / speed : s.gas.mu;
           }
         }
-    s.fill_cell_ghosts(mu_t);
+    refresh_viscosity();
     s.set_turbulence(mu_eff, k);
   }
 
@@ -131,19 +130,22 @@ namespace fvm {
         for (int i = 0; i < b.n[0]; i++) {
           const std::size_t q = b.idx(i, j, kk);
           const int ijk[3] = {i, j, kk};
-          double wall_production = 0.0, epsilon = 0.0;
+          double wall_production = 0.0, y_min = 0.0;
           for (int e = 0; e < b.dim; e++) {
             if (wall_side(s, ijk, e) < 0) continue;
             const double y = 0.5 * b.h[e];
             const WallShear w = cell_wall_shear(s, q, e, c);
-            wall_cell[q] = 1;
             wall_production += wall_cell_production(w, y, c);
-            epsilon = std::max(epsilon, wall_cell_epsilon(w.u_tau, y, c));
+            y_min = wall_cell[q] ? std::min(y_min, y) : y;
+            wall_cell[q] = 1;
           }
           if (!wall_cell[q]) continue;
           production[q] = wall_production;
-          // a wall cell at rest (u_tau = 0) keeps its eps: no wall value to impose
-          wall_eps[q] = epsilon > 0 ? epsilon : eps[q];
+          // Launder & Spalding: eps = C_mu^(3/4) k^(3/2) / (kappa y) of the cell's own k (the
+          // wall_cell_epsilon u_tau^3 / (kappa y) of the log layer in local equilibrium, k =
+          // u_tau^2 / sqrt(C_mu)); its destruction rate eps/k vanishes with k, so that a wall
+          // cell of little shear keeps its k instead of collapsing to underflow
+          wall_eps[q] = wall_cell_epsilon(std::pow(c.c_mu, 0.25) * std::sqrt(k[q]), y_min, c);
         }
   }
 
@@ -157,7 +159,8 @@ namespace fvm {
   // Row of cell q for phi = k (is_k) or eps: backward Euler, implicit upwind and central
   // diffusion on the matrix, the deferred TVD correction on the right-hand side or (its
   // negative part) on the diagonal, the sources split P - D phi (sdph_fvm_kepsilon.h).
-  void KEpsilonTransport::assemble(bool is_k, double dt, const ParticleTurbulenceSources *particles)
+  void KEpsilonTransport::assemble(bool is_k, double dt, double w0, double w1,
+                                   const ParticleTurbulenceSources *particles)
   {
     const Block &b = s.block;
     const double V = b.cell_volume();
@@ -188,8 +191,10 @@ namespace fvm {
           }
           const KEpsilonSources src = k_epsilon_cell_sources(cell, c);
           const LinearisedSource &ls = is_k ? src.k : src.eps;
-          double ap = s.alpha[q] * s.rho[q] * V / dt + V * ls.implicit_coefficient;
-          double rhs = alpha_prev[q] * rho_prev[q] * V * phi[q] / dt + V * ls.explicit_source;
+          const double m_prev = alpha_prev[q] * rho_prev[q] * V, m_now = s.alpha[q] * s.rho[q] * V;
+          const double m0 = m_prev + w0 * (m_now - m_prev), m1 = m_prev + w1 * (m_now - m_prev);
+          double ap = m1 / dt + V * ls.implicit_coefficient;
+          double rhs = m0 * phi[q] / dt + V * ls.explicit_source;
           double deferred = 0.0;
           for (int e = 0; e < b.dim; e++)
             for (int side = 0; side < 2; side++) {
@@ -289,25 +294,69 @@ namespace fvm {
     return static_cast<int>(count);
   }
 
+  // The largest production rate G_k / (alpha rho k) of the owned cells [1/s] (global).
+  double KEpsilonTransport::growth_rate() const
+  {
+    const Block &b = s.block;
+    double rate = 0.0;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          if (k[q] > 0) rate = std::max(rate, production[q] / (s.alpha[q] * s.rho[q] * k[q]));
+        }
+    return s.ex.max(rate);
+  }
+
+  void KEpsilonTransport::refresh_viscosity()
+  {
+    const Block &b = s.block;
+    for (int kk = 0; kk < b.n[2]; kk++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          const std::size_t q = b.idx(i, j, kk);
+          mu_t[q] = turbulent_viscosity(s.rho[q], k[q], eps[q], c);
+        }
+    s.fill_cell_ghosts(mu_t);
+  }
+
+  // Sub-steps: the production is lagged, so a step in which it multiplies k many times over
+  // (G_k dt / (alpha rho k) >> 1: a jet switched on in turbulence of a long time scale k/eps)
+  // would overshoot by orders of magnitude before eps catches up; each sub-step is limited
+  // to a growth of max_growth of k by production, the cell masses going linearly from the
+  // previous step's to the solver's (the continuity of the step holds for each sub-step).
   TurbulenceReport KEpsilonTransport::step(double dt, const ParticleTurbulenceSources *particles)
   {
     TurbulenceReport rep;
-    update_ghosts();
-    cell_production();
-    wall_functions();
-    // both rows from the lagged k and eps, then both solves
-    assemble(true, dt, particles);
-    std::vector<double> k_new = k;
-    bool converged_k = false, converged_eps = false;
-    rep.iterations_k = solve(k_new, converged_k);
-    assemble(false, dt, particles);
-    std::vector<double> eps_new = eps;
-    rep.iterations_eps = solve(eps_new, converged_eps);
-    rep.converged = converged_k && converged_eps;
-    rep.k_clips = clip(k_new);
-    rep.eps_clips = clip(eps_new);
-    k.swap(k_new);
-    eps.swap(eps_new);
+    rep.converged = true;
+    double t = 0.0;
+    while (t < dt) {
+      update_ghosts();
+      refresh_viscosity();
+      cell_production();
+      wall_functions();
+      const double rate = growth_rate();
+      double h = dt - t;
+      if (rate * h > max_growth && rep.substeps + 1 < max_substeps) h = max_growth / rate;
+      const double w0 = t / dt, w1 = h == dt - t ? 1.0 : (t + h) / dt;
+      // both rows from the lagged k and eps, then both solves
+      assemble(true, h, w0, w1, particles);
+      std::vector<double> &k_new = next_k;
+      k_new = k;
+      bool converged_k = false, converged_eps = false;
+      rep.iterations_k += solve(k_new, converged_k);
+      assemble(false, h, w0, w1, particles);
+      std::vector<double> &eps_new = next_eps;
+      eps_new = eps;
+      rep.iterations_eps += solve(eps_new, converged_eps);
+      rep.converged = rep.converged && converged_k && converged_eps;
+      rep.k_clips += clip(k_new);
+      rep.eps_clips += clip(eps_new);
+      k.swap(k_new);
+      eps.swap(eps_new);
+      rep.substeps++;
+      t = w1 == 1.0 ? dt : t + h;
+    }
     alpha_prev = s.alpha;
     rho_prev = s.rho;
     update_ghosts();

@@ -54,6 +54,7 @@ namespace fvm {
     int iterations_k = 0, iterations_eps = 0;    // Jacobi iterations of the two solves
     bool converged = false;
     int k_clips = 0, eps_clips = 0;    // cells set to the floor in this step (global)
+    int substeps = 0;                  // sub-steps of the step (growth limit)
   };
 
   class KEpsilonTransport {
@@ -84,6 +85,8 @@ namespace fvm {
     int max_iterations = 2000;
     double tolerance = 1e-10;    // Jacobi: max change relative to max |phi|
     double floor = 1e-30;        // clip value for a non-positive or non-finite result
+    double max_growth = 0.5;     // G_k h / (alpha rho k) of a sub-step h
+    int max_substeps = 1000;     // per step (the last takes the rest)
 
    private:
     struct System {
@@ -91,13 +94,17 @@ namespace fvm {
       std::array<std::vector<double>, 6> an;
     };
     System sys;
-    std::vector<double> work, production, wall_eps;
+    std::vector<double> work, production, wall_eps, next_k, next_eps;
     std::vector<char> wall_cell;
     // G_k of the interior cells, and the wall-function production, eps and viscosity of the
     // wall cells
     void cell_production();
     void wall_functions();
-    void assemble(bool is_k, double dt, const ParticleTurbulenceSources *particles);
+    // rows of a sub-step dt from the fraction w0 to w1 of the gas step
+    void assemble(bool is_k, double dt, double w0, double w1,
+                  const ParticleTurbulenceSources *particles);
+    void refresh_viscosity();    // mu_t of the current k, eps (owned cells and ghosts)
+    double growth_rate() const;
     int solve(std::vector<double> &phi, bool &converged);
     int clip(std::vector<double> &phi);
     double inlet_value(bool is_k, int axis, int side, const int ijk[3]) const;
