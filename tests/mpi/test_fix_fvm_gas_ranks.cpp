@@ -35,7 +35,8 @@ velocity all set v_vx 0.0 0
 
 // 40 steps, in two runs; `before` and `between` are commands before each (the parallel side of
 // a comparison with load balancing)
-std::string run_script(const std::string &before = "", const std::string &between = "")
+std::string run_script(const std::string &before = "", const std::string &between = "",
+                       const std::string &gas_extra = "")
 {
   return R"(
 pair_style zero 0.01
@@ -44,7 +45,8 @@ neighbor 0.002 bin
 timestep 1e-4
 fix g all gravity 9.81 vector 0 -1 0
 variable vin equal 0.3+(step>10)*2.0
-fix gas all fvm/gas cells 12 24 rho/s 3060 tol 1e-10 iterations 1000 gravity 0 -9.81 0 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.05 0.07 v_vin dp 0.02 0.09
+fix gas all fvm/gas cells 12 24 rho/s 3060 tol 1e-10 iterations 1000 gravity 0 -9.81 0 bc ylo inlet 0.3 bc yhi outlet 0 patch ylo 0.05 0.07 v_vin dp 0.02 0.09 )" +
+      gas_extra + R"(
 fix nve all nve
 fix 2d all enforce2d
 )" + before +
@@ -59,7 +61,8 @@ double fix_vector(LAMMPS_NS::LAMMPS *lmp, int i)
 // `tol_v`: bound on the velocity differences relative to the largest velocity (and on the
 // position differences relative to the box height), `tol_f` on the fix outputs' (relative)
 void compare(const std::string &name, const std::string &procs, double tol_v, double tol_f,
-             const std::string &before = "", const std::string &between = "")
+             const std::string &before = "", const std::string &between = "",
+             const std::string &gas_extra = "")
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
   const std::string data = scene_data_file("fvm_ranks_" + name, build_scene);
@@ -68,7 +71,8 @@ void compare(const std::string &name, const std::string &procs, double tol_v, do
         "read_data " + data + "\n";
   };
   const auto [serial, parallel] =
-      serial_and_parallel(read("") + run_script(), read(procs) + run_script(before, between));
+      serial_and_parallel(read("") + run_script("", "", gas_extra),
+                          read(procs) + run_script(before, between, gas_extra));
 
   const std::vector<std::string> f = {"x", "y", "vx", "vy", "theta"};
   const auto one = gather_atoms(serial.get(), f);
@@ -84,7 +88,9 @@ void compare(const std::string &name, const std::string &procs, double tol_v, do
   EXPECT_LT(worst, tol_v) << "largest velocity difference relative to the largest velocity";
   EXPECT_LT(worst_x, tol_v * 0.24) << "largest position difference (m, the box height 0.24 m)";
   // compute_vector is collective: every rank asks
-  for (int i : {0, 1, 2, 7, 9, 10}) {
+  std::vector<int> elements = {0, 1, 2, 7, 9, 10};
+  if (!gas_extra.empty()) elements.insert(elements.end(), {26, 27});    // TKE, max mu_t/mu_g
+  for (int i : elements) {
     const double a = fix_vector(serial.get(), i), b = fix_vector(parallel.get(), i);
     worst_vector = std::max(worst_vector, std::fabs(b - a) / std::max(std::fabs(a), 1e-9));
     EXPECT_NEAR(b, a, tol_f * std::max(std::fabs(a), 1e-9)) << "fix vector " << i;
@@ -112,8 +118,9 @@ void compare(const std::string &name, const std::string &procs, double tol_v, do
 
 TEST(FixFvmGasRanks, SplitAlongTheHeightMatchesOneRank)
 {
-  // measured: velocities 2.4e-16, positions 0, fix outputs 3.3e-15
-  compare("y", "processors 1 2 1\n", 1e-14, 3e-14);
+  // measured: velocities 3.0e-16, positions 0, fix outputs 3.6e-14 (the x momentum, -3.3e-6
+  // kg m/s, a sum that nearly cancels: 1.2e-19 absolute; 3.3e-15 before the full T1-5 stress)
+  compare("y", "processors 1 2 1\n", 1e-14, 3e-13);
 }
 
 TEST(FixFvmGasRanks, SplitAcrossTheJetMatchesOneRank)
@@ -133,6 +140,18 @@ TEST(FixFvmGasRanks, GridFollowsBalanceAndFixBalance)
   compare("balance", "processors 2 1 1\n", 2e-12, 5e-10, "balance 1.0 x 0.3\n",
           "variable w atom 1+3*(step>25)*(x>0.06)\n"
           "fix bal all balance 10 1.0 shift x 10 1.0 weight var w\n");
+}
+
+// turbulence kepsilon: k and eps (Jacobi solves, rank-independent arithmetic) split across
+// the jet, and moved with the grid by balance and fix balance.
+TEST(FixFvmGasRanks, KEpsilonSplitAndBalancedMatchesOneRank)
+{
+  // measured: velocities 2.7e-13, positions 6.9e-17 m, fix outputs 2.1e-10 (with the turbulent
+  // kinetic energy and max mu_t/mu_g)
+  compare("kepsilon", "processors 2 1 1\n", 2e-12, 1e-9, "balance 1.0 x 0.3\n",
+          "variable w atom 1+3*(step>25)*(x>0.06)\n"
+          "fix bal all balance 10 1.0 shift x 10 1.0 weight var w\n",
+          "turbulence kepsilon turbulence/inlet 0.1 0.02");
 }
 
 // A cut that would leave a rank fewer cells than the ghost width stops the run with an error
