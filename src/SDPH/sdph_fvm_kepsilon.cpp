@@ -106,6 +106,9 @@ namespace fvm {
             s.wall_viscosity[e][q] = speed > 0 ? w.tau_w * 0.5 * b.h[e] / speed : s.gas.mu;
           }
         }
+    // the momentum of a face reads the wall viscosity of both its cells (a halo or an outlet
+    // ghost at the block's edge)
+    for (int d = 0; d < b.dim; d++) s.fill_cell_ghosts(s.wall_viscosity[d]);
     refresh_viscosity();
     s.set_turbulence(mu_eff, k);
   }

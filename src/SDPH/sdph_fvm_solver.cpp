@@ -436,8 +436,12 @@ namespace fvm {
                   // tangential ghost beyond a face: no-slip wall / inlet mirror (-u), outlet (+u)
                   const Bc t = bc[face_id(e, gl < 0 ? 0 : 1)].type;
                   const std::vector<double> &wall_mu = wall_viscosity[e];
-                  if (t == Bc::wall && !wall_mu.empty())    // wall functions: tau_w of the log law
-                    a = 0.5 * (alpha[c] * wall_mu[c] + alpha[cw] * wall_mu[cw]) * A / b.h[e];
+                  if (t == Bc::wall && !wall_mu.empty()) {    // wall functions: log-law tau_w
+                    const double a_wall =
+                        0.5 * (alpha[c] * wall_mu[c] + alpha[cw] * wall_mu[cw]) * A / b.h[e];
+                    sum_an += a_wall - a;
+                    a = a_wall;
+                  }
                   diag_fold += (t == Bc::outlet) ? -a : a;
                   a = 0.0;
                 }

@@ -551,3 +551,112 @@ TEST(FvmKEpsilon, ParticleLadenDecayInAPeriodicBoxMatchesSimoninOde)
   EXPECT_LT(worst_k, 5e-3);
   EXPECT_LT(worst_eps, 5e-3);
 }
+
+namespace {
+
+// Fully developed turbulent channel of half-height delta between walls (y), periodic along
+// x, driven by the body force g (the pressure gradient): steady k-epsilon with wall functions
+// on ny cells across the channel.  Returns the bulk velocity; sets the first cell's y+.
+double channel_bulk_velocity(int ny, double delta_plus, double &y_plus, int &steps,
+                             std::vector<double> &log_layer_ratio)
+{
+  const double delta = 1.0, nu = 1e-4, u_tau = delta_plus * nu / delta;
+  fvm::Block b;
+  b.dim = 2;
+  b.nglobal[0] = b.n[0] = 4;
+  b.nglobal[1] = b.n[1] = ny;
+  b.h[0] = 0.5;
+  b.h[1] = 2 * delta / ny;
+  b.periodic[0] = true;
+  std::array<fvm::FaceBc, 6> bc;
+  fvm::GasProperties gas;
+  gas.rho = 1.0;
+  gas.mu = nu;
+  gas.gravity[0] = u_tau * u_tau / delta;    // tau_w = rho g delta
+  fvm::SolverSettings set;
+  set.tolerance = 1e-9;
+  set.momentum_rtol = 1e-10;
+  set.max_iterations = 400;
+  fvm::SerialExchange ex;
+  fvm::GasSolver s(b, bc, gas, set, ex);
+  const fvm::Block &g = s.block;
+  for (int j = 0; j < ny; j++)
+    for (int i = 0; i < 4; i++) s.u[0][g.idx(i, j, 0)] = 18.0 * u_tau;
+  s.update_ghosts();
+  KEpsilonConstants c;
+  fvm::KEpsilonTransport turb(s, c, fvm::TurbulenceInletSpec{}, 1e-3, 1e-4);
+  turb.update_solver();
+  double bulk = 0.0, previous = -1.0;
+  const double dt = 2.0;
+  for (steps = 0; steps < 3000; steps++) {
+    const fvm::StepReport r = s.step(dt);
+    EXPECT_TRUE(r.converged) << "step " << steps;
+    const fvm::TurbulenceReport tr = turb.step(dt, nullptr);
+    EXPECT_EQ(tr.k_clips + tr.eps_clips, 0);
+    bulk = 0.0;
+    for (int j = 0; j < ny; j++) bulk += s.u[0][g.idx(1, j, 0)] / ny;
+    if (std::fabs(bulk - previous) < 1e-9 * bulk) break;
+    previous = bulk;
+  }
+  // the wall shear that the log law infers from each cell velocity of the log layer
+  // (30 <= y+ <= 0.3 delta+): U = u ln(E y u / nu) / kappa solved for u (wall_shear_stress)
+  log_layer_ratio.clear();
+  for (int j = 0; j < ny / 2; j++) {
+    const double y = (j + 0.5) * g.h[1];
+    if (y * u_tau / nu > 0.3 * delta_plus * (1 + 1e-9)) break;
+    const WallShear w = wall_shear_stress(s.u[0][g.idx(1, j, 0)], y, gas.rho, gas.mu, c);
+    log_layer_ratio.push_back(w.tau_w / (gas.rho * u_tau * u_tau));
+  }
+  const double u1 = s.u[0][g.idx(1, 0, 0)];
+  const WallShear w = wall_shear_stress(u1, 0.5 * g.h[1], gas.rho, gas.mu, c);
+  y_plus = w.y_plus;
+  return bulk;
+}
+
+}    // namespace
+
+// Wall functions in a fully developed channel (delta+ = u_tau delta / nu = 600) with the
+// first cell centre at y+ 30 (20 cells) and 60 (10 cells), the wall shear tau_w = rho g delta
+// imposed by the driving force:
+//  - against the log law at the velocities of the log layer (every cell centre with y+ in
+//    [30, 0.3 delta+]: the tau_w that u+ = ln(E y+)/kappa gives for its velocity).  Measured
+//    ratios 1.0000, 1.0007, 1.0253 (y+ 30, 90, 150) and 1.0000, 1.0109 (y+ 60, 180); tolerance 5 %
+//    (the issue's; when the wall viscosity did not reach the halo cells the first cell was
+//    4 % off);
+//  - against the log law for the bulk velocity, U_b / u_tau = (ln(E delta+) - 1)/kappa (the
+//    log law averaged over the half-channel, no wake).  Measured U_b/u_tau 19.29 and 19.17
+//    against 18.73, tau_w ratio 0.9495 and 0.9600: the k-epsilon core lies above the log law
+//    (centreline u+ 21.5 against 21.0, a wake), so this is 5.05 % and 4.0 % off; tolerance 7 %
+//    (the 5 % is just missed at y+ 30).
+TEST(FvmKEpsilon, ChannelWallShearMatchesTheLogLaw)
+{
+  const double delta_plus = 600.0, u_tau = delta_plus * 1e-4;
+  KEpsilonConstants c;
+  int cases = 0, cells = 0;
+  for (int ny : {20, 10}) {
+    double y_plus = 0.0;
+    int steps = 0;
+    std::vector<double> log_layer;
+    const double bulk = channel_bulk_velocity(ny, delta_plus, y_plus, steps, log_layer);
+    // the friction velocity that the log law gives for this bulk velocity: solve
+    // U_b / u = (ln(E delta u / nu) - 1) / kappa for u by fixed point
+    double u = u_tau;
+    for (int it = 0; it < 200; it++) u = bulk * c.kappa / (std::log(c.wall_e * u / 1e-4) - 1.0);
+    const double tau_log = u * u, tau = u_tau * u_tau;
+    std::printf("channel ny %d: first cell y+ %.1f, U_b/u_tau %.3f, tau_w / log law of U_b "
+                "%.4f, %d steps; log layer tau ratios",
+                ny, y_plus, bulk / u_tau, tau / tau_log, steps);
+    for (double r : log_layer) std::printf(" %.4f", r);
+    std::printf("\n");
+    EXPECT_NEAR(y_plus, 600.0 / ny, 0.01 * 600.0 / ny);
+    EXPECT_LT(steps, 3000);
+    EXPECT_NEAR(tau / tau_log, 1.0, 0.07);
+    for (double r : log_layer) {
+      EXPECT_NEAR(r, 1.0, 0.05);
+      cells++;
+    }
+    cases++;
+  }
+  EXPECT_EQ(cases, 2);
+  EXPECT_EQ(cells, 5);
+}
