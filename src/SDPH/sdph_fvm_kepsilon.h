@@ -16,11 +16,17 @@
 //    dominant by the time term) are solved by Jacobi iterations, each of which maps a
 //    non-negative field to a non-negative one: k and eps stay positive without clipping; a
 //    clip (a value that ends up not positive or not finite, set to a floor) is counted;
+//  - sub-steps: the production is lagged, so a gas step is split where it would raise k by
+//    more than max_growth (a jet switched on in turbulence of long k/eps: without the limit
+//    k overshot by orders of magnitude and the gas step diverged), the cell masses going
+//    linearly from the previous step's to the solver's;
 //  - boundaries: inlets carry k, eps of inlet_turbulence (intensity I, length l, the face's
 //    speed) into the domain by convection; outlets zero gradient; walls no flux of k, and
 //    standard wall functions in the wall cells (the first cell centre at y = h/2): eps fixed
-//    to u_tau^3/(kappa y), the production of k replaced by tau_w u_tau/(kappa y), and the
-//    wall shear of the momentum tau_w of the log law (GasSolver::wall_viscosity).
+//    to C_mu^(3/4) k^(3/2)/(kappa y) of the cell's k (Launder & Spalding; u_tau^3/(kappa y)
+//    in local equilibrium), the production of k replaced by tau_w u_tau/(kappa y), and the
+//    wall shear of the momentum tau_w of the log law for the cell's tangential speed
+//    (GasSolver::wall_viscosity).
 #pragma once
 
 #include "sdph_fvm_solver.h"

@@ -660,3 +660,87 @@ TEST(FvmKEpsilon, ChannelWallShearMatchesTheLogLaw)
   EXPECT_EQ(cases, 2);
   EXPECT_EQ(cells, 5);
 }
+
+namespace {
+
+// A plane free jet from a slot of width b (2 cells) in the floor of a box open at its sides
+// and top (outlets at p = 0), U0 = 6 m/s (Re = rho U0 b / mu = 1e4) into a 2 % co-flow,
+// k-epsilon with 5 % inlet intensity and l = b; after 1.6 s (the starting vortex has left
+// the box) the half-velocity half-width y_1/2 of each row, from the centreline velocity of
+// the cell centres; returns the least-squares slope d y_1/2 / dy over y/b in [10, 22].
+double plane_jet_spreading_rate(int &rows)
+{
+  const int nx = 32, ny = 56;
+  const double W = 0.4, H = 0.7, b_slot = 0.025, U0 = 6.0;
+  fvm::Block b;
+  b.dim = 2;
+  b.nglobal[0] = b.n[0] = nx;
+  b.nglobal[1] = b.n[1] = ny;
+  b.h[0] = W / nx;
+  b.h[1] = H / ny;
+  std::array<fvm::FaceBc, 6> bc;
+  for (int f : {fvm::face_id(0, 0), fvm::face_id(0, 1), fvm::face_id(1, 1)})
+    bc[f].type = fvm::Bc::outlet;
+  fvm::FaceBc &floor = bc[fvm::face_id(1, 0)];
+  floor.type = fvm::Bc::inlet;
+  floor.velocity = 0.02 * U0;
+  fvm::InletPatch slot;
+  slot.lo[0] = 0.5 * (W - b_slot);
+  slot.hi[0] = 0.5 * (W + b_slot);
+  slot.velocity = U0;
+  floor.patches.push_back(slot);
+  fvm::GasProperties gas;
+  gas.rho = 1.2;
+  gas.mu = 1.8e-5;
+  fvm::SolverSettings set;
+  set.tolerance = 1e-6;
+  set.max_iterations = 300;
+  fvm::SerialExchange ex;
+  fvm::GasSolver s(b, bc, gas, set, ex);
+  s.update_ghosts();
+  KEpsilonConstants c;
+  fvm::KEpsilonTransport turb(s, c, fvm::TurbulenceInletSpec{0.05, b_slot}, 1e-4, 1e-4);
+  turb.update_solver();
+  for (int n = 0; n < 800; n++) {
+    EXPECT_TRUE(s.step(2e-3).converged) << "step " << n;
+    const fvm::TurbulenceReport tr = turb.step(2e-3, nullptr);
+    EXPECT_EQ(tr.k_clips + tr.eps_clips, 0);
+  }
+  const fvm::Block &g = s.block;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  rows = 0;
+  for (int j = 0; j < ny; j++) {
+    const double y = (j + 0.5) * g.h[1];
+    if (y < 10 * b_slot || y > 22 * b_slot) continue;
+    auto v = [&](int i) {
+      const std::size_t q = g.idx(i, j, 0);
+      return 0.5 * (s.u[1][q] + s.u[1][q + g.stride[1]]);
+    };
+    const double centre = std::max(v(nx / 2), v(nx / 2 - 1));    // the jet is symmetric
+    for (int i = nx / 2; i + 1 < nx; i++)
+      if (v(i) >= 0.5 * centre && v(i + 1) < 0.5 * centre) {
+        const double x = (i + 0.5 + (v(i) - 0.5 * centre) / (v(i) - v(i + 1))) * g.h[0];
+        const double half = x - 0.5 * W;
+        sx += y, sy += half, sxx += y * y, sxy += y * half;
+        rows++;
+        break;
+      }
+  }
+  return (rows * sxy - sx * sy) / (rows * sxx - sx * sx);
+}
+
+}    // namespace
+
+// Plane free jet at Re 1e4: the spreading rate of standard k-epsilon is 0.10-0.11
+// (PHYSICS.md 7b; measured jets 0.10-0.11).  Measured: 0.1037 on this grid (2 cells across
+// the slot, 32 x 56 cells, y/b 10..22); an exploratory run on 48 x 64 cells (0.6 x 0.8 m,
+// 1500 steps) gave 0.1138 over y/b 12..26.  Tolerance 15 % of 0.105 (the issue's).  The
+// slowest unit test (about 10 s of CPU).
+TEST(FvmKEpsilon, PlaneJetSpreadsAtTheStandardRate)
+{
+  int rows = 0;
+  const double rate = plane_jet_spreading_rate(rows);
+  std::printf("plane jet: d y_1/2 / dy = %.4f over %d rows (y/b 10..22)\n", rate, rows);
+  EXPECT_GE(rows, 8);
+  EXPECT_NEAR(rate, 0.105, 0.15 * 0.105);
+}
