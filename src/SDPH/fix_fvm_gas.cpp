@@ -792,6 +792,7 @@ void FixFVMGas::deposit_gas_fraction(std::size_t)
   if (!record.have_state) {
     solver->keep_gas_fraction_as_previous();
     if (energy_eq) energy_eq->alpha_prev = solver->alpha;
+    if (turbulence) turbulence->alpha_prev = solver->alpha;
   }
 }
 

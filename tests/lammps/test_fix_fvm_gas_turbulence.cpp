@@ -191,3 +191,48 @@ TEST(FixFvmGasTurbulence, RestartOfAnotherTurbulenceModelGivesNamedErrors)
             std::string::npos)
       << reverse;
 }
+
+// Pi_k of DEM spheres (atom_style sphere): a periodic box of gas at rest with a lattice of
+// spheres at rest, decaying turbulence from turbulence/initial.  With coupling two the
+// spheres' drag coefficient damps k (Simonin's Pi_k, deposited per cell); with coupling one
+// they do not act on the gas and k decays as without particles.  Measured after 0.01 s:
+// coupling one 9.900951e-03 m2/s2, the power law 9.900951e-03 (to the printed digits; the
+// first step once raised k by 1/alpha_g when the turbulence's cell masses were not those of
+// the first deposit); coupling two 9.481912e-03, 4.2 % below.
+TEST(FixFvmGasTurbulence, DemSpheresDampTheGasTurbulence)
+{
+  auto energy_after = [](const std::string &coupling) {
+    auto lmp = make_lammps();
+    commands(lmp.get(),
+             R"(
+units si
+atom_style sphere
+atom_modify map array
+boundary p p p
+region box block 0 0.04 0 0.04 0 0.04
+create_box 1 box
+lattice sc 0.004
+create_atoms 1 box
+set type 1 diameter 1e-3 density 2500
+pair_style zero 0.001
+pair_coeff * *
+neighbor 0.001 bin
+timestep 1e-4
+fix gas all fvm/gas cells 4 4 4 coupling )" +
+                 coupling +
+                 R"( turbulence kepsilon turbulence/initial 0.01 0.01
+fix nve all nve/sphere
+run 100
+)");
+    return fix_vector(lmp.get(), 26) / fix_vector(lmp.get(), 7);    // k per kg of gas
+  };
+  const double laden = energy_after("two"), free = energy_after("one");
+  // no particles: k = k0 (1 + t/t0)^(-1/(C_2 - 1)), t0 = k0 / ((C_2 - 1) eps0) = 1.09 s
+  const double decay = 0.01 * std::pow(1 + 0.01 / (0.01 / (0.92 * 0.01)), -1 / 0.92);
+  std::printf("[ turbulence DEM ] k after 0.01 s: %.6e (coupling two), %.6e (one), free decay "
+              "%.6e m2/s2\n",
+              laden, free, decay);
+  EXPECT_NEAR(free / decay, 1.0, 2e-6);
+  EXPECT_LT(laden, 0.99 * free);
+  EXPECT_GT(laden, 0.0);
+}
