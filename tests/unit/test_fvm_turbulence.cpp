@@ -733,8 +733,8 @@ double plane_jet_spreading_rate(int &rows)
 
 // Plane free jet at Re 1e4: the spreading rate of standard k-epsilon is 0.10-0.11
 // (PHYSICS.md 7b; measured jets 0.10-0.11).  Measured: 0.1037 on this grid (2 cells across
-// the slot, 32 x 56 cells, y/b 10..22); an exploratory run on 48 x 64 cells (0.6 x 0.8 m,
-// 1500 steps) gave 0.1138 over y/b 12..26.  Tolerance 15 % of 0.105 (the issue's).  The
+// the slot, 32 x 56 cells, y/b 10..22); exploratory runs on 0.6 x 0.8 m, 1500 steps, gave
+// 0.1138 (48 x 64 cells, 2 across the slot) and 0.1133 (96 x 128, 4 across) over y/b 12..26.  Tolerance 15 % of 0.105 (the issue's).  The
 // slowest unit test (about 10 s of CPU).
 TEST(FvmKEpsilon, PlaneJetSpreadsAtTheStandardRate)
 {
