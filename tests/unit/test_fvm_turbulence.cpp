@@ -3,12 +3,14 @@
 // its power law, the particle-laden decay against an RK4 integration of the ODE pair,
 // positivity at huge steps, mu_t, G_k, the T1-5 stress, the Simonin limits, wall functions,
 // inlet values and the validation of the constants.
+#include "sdph_fvm_kepsilon.h"
 #include "sdph_fvm_turbulence.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -432,4 +434,313 @@ TEST(FvmTurbulence, ConstantsValidation)
   KEpsilonConstants zero_c3;
   zero_c3.c_3 = 0.0;    // Simonin's eps term off is allowed
   EXPECT_EQ(validate_k_epsilon_constants(zero_c3), "");
+}
+
+// ---- the transport on the gas grid (sdph_fvm_kepsilon.h) ----
+
+namespace {
+
+// A 3-D periodic box of 3^3 cells at rest, gas fraction alpha_g, with k-epsilon transport.
+struct TurbulentBox {
+  fvm::Block b;
+  std::array<fvm::FaceBc, 6> bc;
+  fvm::GasProperties gas;
+  fvm::SolverSettings set;
+  fvm::SerialExchange ex;
+  std::unique_ptr<fvm::GasSolver> solver;
+  std::unique_ptr<fvm::KEpsilonTransport> turb;
+  TurbulentBox(double alpha_g, double k0, double eps0, const KEpsilonConstants &c)
+  {
+    for (int d = 0; d < 3; d++) {
+      b.nglobal[d] = b.n[d] = 3;
+      b.h[d] = 0.25;
+      b.periodic[d] = true;
+    }
+    solver = std::make_unique<fvm::GasSolver>(b, bc, gas, set, ex);
+    solver->set_gas_fraction(std::vector<double>(solver->block.size, alpha_g));
+    solver->keep_gas_fraction_as_previous();
+    turb =
+        std::make_unique<fvm::KEpsilonTransport>(*solver, c, fvm::TurbulenceInletSpec{}, k0, eps0);
+  }
+  // k and eps of cell (1, 2, 0), and checks that the field stayed uniform
+  TurbulenceState state() const
+  {
+    const fvm::Block &g = solver->block;
+    const std::size_t q = g.idx(1, 2, 0);
+    for (int i = 0; i < 3; i++) {
+      EXPECT_NEAR(turb->k[g.idx(i, 2 - i, i)], turb->k[q], 1e-12 * turb->k[q]);
+      EXPECT_NEAR(turb->eps[g.idx(2 - i, i, 1)], turb->eps[q], 1e-12 * turb->eps[q]);
+    }
+    return {turb->k[q], turb->eps[q]};
+  }
+};
+
+}    // namespace
+
+// Decaying homogeneous turbulence through the grid transport (no particles): eps/k is
+// linear in time for the power law, k/eps = (t0 + t)/n, so n is the inverse slope of a
+// least-squares line of k/eps against t (independent of t0).  Steps dt = 1e-3 k/eps to
+// t = 100 t0.  Measured: fitted n 1.088043 against 1.086957 (relative 1.0e-3, the
+// first-order bias of the step); tolerance 2 % (the issue's) and 3e-3.
+TEST(FvmKEpsilon, DecayInAPeriodicBoxFollowsPowerLaw)
+{
+  KEpsilonConstants c;
+  const double k0 = 1.5, eps0 = 0.8;
+  const double n_exact = 1 / (c.c_2 - 1), t0 = n_exact * k0 / eps0;
+  TurbulentBox box(1.0, k0, eps0, c);
+  double t = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int samples = 0, clips = 0;
+  while (t < 100 * t0) {
+    const TurbulenceState s = box.state();
+    const double dt = 1e-3 * s.k / s.eps;
+    const fvm::TurbulenceReport r = box.turb->step(dt, nullptr);
+    ASSERT_TRUE(r.converged);
+    clips += r.k_clips + r.eps_clips;
+    t += dt;
+    const TurbulenceState next = box.state();
+    const double y = next.k / next.eps;
+    sx += t, sy += y, sxx += t * t, sxy += t * y;
+    samples++;
+  }
+  const double slope = (samples * sxy - sx * sy) / (samples * sxx - sx * sx);
+  const double n_fit = 1 / slope;
+  std::printf("grid decay: fitted n %.6f, exact %.6f, relative error %.2e (%d steps)\n", n_fit,
+              n_exact, std::fabs(n_fit / n_exact - 1), samples);
+  EXPECT_GT(samples, 1000);
+  EXPECT_EQ(clips, 0);
+  EXPECT_NEAR(n_fit / n_exact, 1.0, 0.02);
+  EXPECT_NEAR(n_fit / n_exact, 1.0, 3e-3);
+}
+
+// The same box with a frozen uniform particle field (beta 2 kg/m3/s, alpha_s 0.02, rho_s
+// 1000: tau_F 10 s) deposited as ParticleTurbulenceSources, against the RK4 ODE pair with the
+// Simonin terms (converged to 1e-8), dt = 1e-4 s to t = 2 s.  Measured largest relative error
+// k 9.0e-4, eps 1.47e-3; tolerance 1 % (the issue's) and 5e-3.
+TEST(FvmKEpsilon, ParticleLadenDecayInAPeriodicBoxMatchesSimoninOde)
+{
+  KEpsilonConstants c;
+  const double beta = 2.0, alpha_s = 0.02, rho_s = 1000.0;
+  TurbulentBox box(1.0 - alpha_s, 1.0, 1.0, c);
+  fvm::ParticleTurbulenceSources particles;
+  particles.clear(box.solver->block);
+  std::fill(particles.beta.begin(), particles.beta.end(), beta);
+  std::fill(particles.solids_mass.begin(), particles.solids_mass.end(), alpha_s * rho_s);
+  const OdeParameters p{1.0 - alpha_s, box.gas.rho, beta, alpha_s, rho_s, c};
+  const OdeParameters dry{1.0, box.gas.rho, 0.0, 1.0, 1.0, c};
+  double worst_k = 0, worst_eps = 0;
+  int compared = 0;
+  for (int sample = 1; sample <= 4; sample++) {
+    for (int i = 0; i < 5000; i++) ASSERT_TRUE(box.turb->step(1e-4, &particles).converged);
+    const double t = 0.5 * sample;
+    double k = 1, eps = 1, k2 = 1, eps2 = 1, k_dry = 1, eps_dry = 1;
+    rk4(p, t, 4000 * sample, k, eps);
+    rk4(p, t, 8000 * sample, k2, eps2);
+    rk4(dry, t, 4000 * sample, k_dry, eps_dry);
+    ASSERT_NEAR(k / k2, 1.0, 1e-8);
+    EXPECT_LT(k, 0.9 * k_dry);    // the particles matter
+    const TurbulenceState s = box.state();
+    worst_k = std::fmax(worst_k, std::fabs(s.k / k - 1));
+    worst_eps = std::fmax(worst_eps, std::fabs(s.eps / eps - 1));
+    compared++;
+  }
+  std::printf("grid particle-laden decay: worst relative error k %.2e eps %.2e\n", worst_k,
+              worst_eps);
+  EXPECT_EQ(compared, 4);
+  EXPECT_LT(worst_k, 0.01);
+  EXPECT_LT(worst_eps, 0.01);
+  EXPECT_LT(worst_k, 5e-3);
+  EXPECT_LT(worst_eps, 5e-3);
+}
+
+namespace {
+
+// Fully developed turbulent channel of half-height delta between walls (y), periodic along
+// x, driven by the body force g (the pressure gradient): steady k-epsilon with wall functions
+// on ny cells across the channel.  Returns the bulk velocity; sets the first cell's y+.
+double channel_bulk_velocity(int ny, double delta_plus, double &y_plus, int &steps,
+                             std::vector<double> &log_layer_ratio)
+{
+  const double delta = 1.0, nu = 1e-4, u_tau = delta_plus * nu / delta;
+  fvm::Block b;
+  b.dim = 2;
+  b.nglobal[0] = b.n[0] = 4;
+  b.nglobal[1] = b.n[1] = ny;
+  b.h[0] = 0.5;
+  b.h[1] = 2 * delta / ny;
+  b.periodic[0] = true;
+  std::array<fvm::FaceBc, 6> bc;
+  fvm::GasProperties gas;
+  gas.rho = 1.0;
+  gas.mu = nu;
+  gas.gravity[0] = u_tau * u_tau / delta;    // tau_w = rho g delta
+  fvm::SolverSettings set;
+  set.tolerance = 1e-9;
+  set.momentum_rtol = 1e-10;
+  set.max_iterations = 400;
+  fvm::SerialExchange ex;
+  fvm::GasSolver s(b, bc, gas, set, ex);
+  const fvm::Block &g = s.block;
+  for (int j = 0; j < ny; j++)
+    for (int i = 0; i < 4; i++) s.u[0][g.idx(i, j, 0)] = 18.0 * u_tau;
+  s.update_ghosts();
+  KEpsilonConstants c;
+  fvm::KEpsilonTransport turb(s, c, fvm::TurbulenceInletSpec{}, 1e-3, 1e-4);
+  turb.update_solver();
+  double bulk = 0.0, previous = -1.0;
+  const double dt = 2.0;
+  for (steps = 0; steps < 3000; steps++) {
+    const fvm::StepReport r = s.step(dt);
+    EXPECT_TRUE(r.converged) << "step " << steps;
+    const fvm::TurbulenceReport tr = turb.step(dt, nullptr);
+    EXPECT_EQ(tr.k_clips + tr.eps_clips, 0);
+    bulk = 0.0;
+    for (int j = 0; j < ny; j++) bulk += s.u[0][g.idx(1, j, 0)] / ny;
+    if (std::fabs(bulk - previous) < 1e-9 * bulk) break;
+    previous = bulk;
+  }
+  // the wall shear that the log law infers from each cell velocity of the log layer
+  // (30 <= y+ <= 0.3 delta+): U = u ln(E y u / nu) / kappa solved for u (wall_shear_stress)
+  log_layer_ratio.clear();
+  for (int j = 0; j < ny / 2; j++) {
+    const double y = (j + 0.5) * g.h[1];
+    if (y * u_tau / nu > 0.3 * delta_plus * (1 + 1e-9)) break;
+    const WallShear w = wall_shear_stress(s.u[0][g.idx(1, j, 0)], y, gas.rho, gas.mu, c);
+    log_layer_ratio.push_back(w.tau_w / (gas.rho * u_tau * u_tau));
+  }
+  const double u1 = s.u[0][g.idx(1, 0, 0)];
+  const WallShear w = wall_shear_stress(u1, 0.5 * g.h[1], gas.rho, gas.mu, c);
+  y_plus = w.y_plus;
+  return bulk;
+}
+
+}    // namespace
+
+// Wall functions in a fully developed channel (delta+ = u_tau delta / nu = 600) with the
+// first cell centre at y+ 30 (20 cells) and 60 (10 cells), the wall shear tau_w = rho g delta
+// imposed by the driving force:
+//  - against the log law at the velocities of the log layer (every cell centre with y+ in
+//    [30, 0.3 delta+]: the tau_w that u+ = ln(E y+)/kappa gives for its velocity).  Measured
+//    ratios 1.0000, 1.0007, 1.0253 (y+ 30, 90, 150) and 1.0000, 1.0109 (y+ 60, 180); tolerance 5 %
+//    (the issue's; when the wall viscosity did not reach the halo cells the first cell was
+//    4 % off);
+//  - against the log law for the bulk velocity, U_b / u_tau = (ln(E delta+) - 1)/kappa (the
+//    log law averaged over the half-channel, no wake).  Measured U_b/u_tau 19.29 and 19.17
+//    against 18.73, tau_w ratio 0.9495 and 0.9600: the k-epsilon core lies above the log law
+//    (centreline u+ 21.5 against 21.0, a wake), so this is 5.05 % and 4.0 % off; tolerance 7 %
+//    (the 5 % is just missed at y+ 30).
+TEST(FvmKEpsilon, ChannelWallShearMatchesTheLogLaw)
+{
+  const double delta_plus = 600.0, u_tau = delta_plus * 1e-4;
+  KEpsilonConstants c;
+  int cases = 0, cells = 0;
+  for (int ny : {20, 10}) {
+    double y_plus = 0.0;
+    int steps = 0;
+    std::vector<double> log_layer;
+    const double bulk = channel_bulk_velocity(ny, delta_plus, y_plus, steps, log_layer);
+    // the friction velocity that the log law gives for this bulk velocity: solve
+    // U_b / u = (ln(E delta u / nu) - 1) / kappa for u by fixed point
+    double u = u_tau;
+    for (int it = 0; it < 200; it++) u = bulk * c.kappa / (std::log(c.wall_e * u / 1e-4) - 1.0);
+    const double tau_log = u * u, tau = u_tau * u_tau;
+    std::printf("channel ny %d: first cell y+ %.1f, U_b/u_tau %.3f, tau_w / log law of U_b "
+                "%.4f, %d steps; log layer tau ratios",
+                ny, y_plus, bulk / u_tau, tau / tau_log, steps);
+    for (double r : log_layer) std::printf(" %.4f", r);
+    std::printf("\n");
+    EXPECT_NEAR(y_plus, 600.0 / ny, 0.01 * 600.0 / ny);
+    EXPECT_LT(steps, 3000);
+    EXPECT_NEAR(tau / tau_log, 1.0, 0.07);
+    for (double r : log_layer) {
+      EXPECT_NEAR(r, 1.0, 0.05);
+      cells++;
+    }
+    cases++;
+  }
+  EXPECT_EQ(cases, 2);
+  EXPECT_EQ(cells, 5);
+}
+
+namespace {
+
+// A plane free jet from a slot of width b (2 cells) in the floor of a box open at its sides
+// and top (outlets at p = 0), U0 = 6 m/s (Re = rho U0 b / mu = 1e4) into a 2 % co-flow,
+// k-epsilon with 5 % inlet intensity and l = b; after 1.6 s (the starting vortex has left
+// the box) the half-velocity half-width y_1/2 of each row, from the centreline velocity of
+// the cell centres; returns the least-squares slope d y_1/2 / dy over y/b in [10, 22].
+double plane_jet_spreading_rate(int &rows)
+{
+  const int nx = 32, ny = 56;
+  const double W = 0.4, H = 0.7, b_slot = 0.025, U0 = 6.0;
+  fvm::Block b;
+  b.dim = 2;
+  b.nglobal[0] = b.n[0] = nx;
+  b.nglobal[1] = b.n[1] = ny;
+  b.h[0] = W / nx;
+  b.h[1] = H / ny;
+  std::array<fvm::FaceBc, 6> bc;
+  for (int f : {fvm::face_id(0, 0), fvm::face_id(0, 1), fvm::face_id(1, 1)})
+    bc[f].type = fvm::Bc::outlet;
+  fvm::FaceBc &floor = bc[fvm::face_id(1, 0)];
+  floor.type = fvm::Bc::inlet;
+  floor.velocity = 0.02 * U0;
+  fvm::InletPatch slot;
+  slot.lo[0] = 0.5 * (W - b_slot);
+  slot.hi[0] = 0.5 * (W + b_slot);
+  slot.velocity = U0;
+  floor.patches.push_back(slot);
+  fvm::GasProperties gas;
+  gas.rho = 1.2;
+  gas.mu = 1.8e-5;
+  fvm::SolverSettings set;
+  set.tolerance = 1e-6;
+  set.max_iterations = 300;
+  fvm::SerialExchange ex;
+  fvm::GasSolver s(b, bc, gas, set, ex);
+  s.update_ghosts();
+  KEpsilonConstants c;
+  fvm::KEpsilonTransport turb(s, c, fvm::TurbulenceInletSpec{0.05, b_slot}, 1e-4, 1e-4);
+  turb.update_solver();
+  for (int n = 0; n < 800; n++) {
+    EXPECT_TRUE(s.step(2e-3).converged) << "step " << n;
+    const fvm::TurbulenceReport tr = turb.step(2e-3, nullptr);
+    EXPECT_EQ(tr.k_clips + tr.eps_clips, 0);
+  }
+  const fvm::Block &g = s.block;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  rows = 0;
+  for (int j = 0; j < ny; j++) {
+    const double y = (j + 0.5) * g.h[1];
+    if (y < 10 * b_slot || y > 22 * b_slot) continue;
+    auto v = [&](int i) {
+      const std::size_t q = g.idx(i, j, 0);
+      return 0.5 * (s.u[1][q] + s.u[1][q + g.stride[1]]);
+    };
+    const double centre = std::max(v(nx / 2), v(nx / 2 - 1));    // the jet is symmetric
+    for (int i = nx / 2; i + 1 < nx; i++)
+      if (v(i) >= 0.5 * centre && v(i + 1) < 0.5 * centre) {
+        const double x = (i + 0.5 + (v(i) - 0.5 * centre) / (v(i) - v(i + 1))) * g.h[0];
+        const double half = x - 0.5 * W;
+        sx += y, sy += half, sxx += y * y, sxy += y * half;
+        rows++;
+        break;
+      }
+  }
+  return (rows * sxy - sx * sy) / (rows * sxx - sx * sx);
+}
+
+}    // namespace
+
+// Plane free jet at Re 1e4: the spreading rate of standard k-epsilon is 0.10-0.11
+// (PHYSICS.md 7b; measured jets 0.10-0.11).  Measured: 0.1037 on this grid (2 cells across
+// the slot, 32 x 56 cells, y/b 10..22); exploratory runs on 0.6 x 0.8 m, 1500 steps, gave
+// 0.1138 (48 x 64 cells, 2 across the slot) and 0.1133 (96 x 128, 4 across) over y/b 12..26.  Tolerance 15 % of 0.105 (the issue's).  The
+// slowest unit test (about 10 s of CPU).
+TEST(FvmKEpsilon, PlaneJetSpreadsAtTheStandardRate)
+{
+  int rows = 0;
+  const double rate = plane_jet_spreading_rate(rows);
+  std::printf("plane jet: d y_1/2 / dy = %.4f over %d rows (y/b 10..22)\n", rate, rows);
+  EXPECT_GE(rows, 8);
+  EXPECT_NEAR(rate, 0.105, 0.15 * 0.105);
 }
