@@ -27,6 +27,7 @@
 #include "error.h"
 #include "memory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -36,8 +37,8 @@ using namespace LAMMPS_NS;
 namespace {
 
 // The fields this style reports to compute property/atom, in index order.
-const char *const property_names[] = {"rho",   "drho",   "ngrain", "dmean", "dvar",
-                                      "theta", "dtheta", "temp",   "dtemp"};
+const char *const property_names[] = {"rho",    "drho", "ngrain", "dmean",   "dvar",  "theta",
+                                      "dtheta", "temp", "dtemp",  "mgrain0", "fvol0", "mliquid"};
 constexpr int num_properties = sizeof(property_names) / sizeof(property_names[0]);
 
 // Where stale Atom::peratom entries point once their owner is gone.
@@ -49,7 +50,8 @@ double *orphaned_field = nullptr;
 
 AtomVecSDPH::AtomVecSDPH(LAMMPS *lmp) :
     AtomVec(lmp), ngrain(nullptr), dmean(nullptr), dvar(nullptr), theta(nullptr), dtheta(nullptr),
-    temp(nullptr), dtemp(nullptr), rmass(nullptr), rho(nullptr), drho(nullptr), vest(nullptr)
+    temp(nullptr), dtemp(nullptr), mgrain0(nullptr), fvol0(nullptr), rmass(nullptr), rho(nullptr),
+    drho(nullptr), vest(nullptr)
 {
   molecular = Atom::ATOMIC;
   mass_type = PER_ATOM;
@@ -66,21 +68,28 @@ AtomVecSDPH::AtomVecSDPH(LAMMPS *lmp) :
   register_field("dtheta", &dtheta);
   register_field("temp", &temp);
   register_field("dtemp", &dtemp);
+  register_field("mgrain0", &mgrain0);
+  register_field("fvol0", &fvol0);
 
   // Ghosts carry everything the pair and gas styles read (forward comm every step, so
   // that mass and size changes by evaporation reach the ghosts too); rates are summed
-  // back from ghosts for newton_pair on; rates never migrate, they are recomputed.
-  compat::set_fields(fields_grow, "rmass rho drho vest ngrain dmean dvar theta dtheta temp dtemp");
-  compat::set_fields(fields_copy, "rmass rho drho vest ngrain dmean dvar theta dtheta temp dtemp");
+  // back from ghosts for newton_pair on; rates never migrate, they are recomputed.  The wet
+  // state (mgrain0 fvol0) is read for owned atoms only: it migrates and is in restart files,
+  // not in ghosts, and not in the Atoms section of data files (set it with set_sdph), so
+  // that existing data files stay valid.
+  compat::set_fields(fields_grow,
+                     "rmass rho drho vest ngrain dmean dvar theta dtheta temp dtemp mgrain0 fvol0");
+  compat::set_fields(fields_copy,
+                     "rmass rho drho vest ngrain dmean dvar theta dtheta temp dtemp mgrain0 fvol0");
   compat::set_fields(fields_comm, "rmass rho vest dmean dvar theta temp");
   compat::set_fields(fields_comm_vel, "rmass rho vest dmean dvar theta temp");
   compat::set_fields(fields_reverse, "drho dtheta dtemp");
   compat::set_fields(fields_border, "rmass rho vest ngrain dmean dvar theta temp");
   compat::set_fields(fields_border_vel, "rmass rho vest ngrain dmean dvar theta temp");
-  compat::set_fields(fields_exchange, "rmass rho vest ngrain dmean dvar theta temp");
-  compat::set_fields(fields_restart, "rmass rho vest ngrain dmean dvar theta temp");
+  compat::set_fields(fields_exchange, "rmass rho vest ngrain dmean dvar theta temp mgrain0 fvol0");
+  compat::set_fields(fields_restart, "rmass rho vest ngrain dmean dvar theta temp mgrain0 fvol0");
   compat::set_fields(fields_create,
-                     "rmass rho vest ngrain dmean dvar theta dtheta temp dtemp drho");
+                     "rmass rho vest ngrain dmean dvar theta dtheta temp dtemp drho mgrain0 fvol0");
   compat::set_fields(fields_data_atom, "id type rmass rho ngrain dmean dvar theta temp x");
   compat::set_fields(fields_data_vel, "id v");
 
@@ -91,12 +100,13 @@ AtomVecSDPH::AtomVecSDPH(LAMMPS *lmp) :
 
 AtomVecSDPH::~AtomVecSDPH()
 {
-  for (double **field : {&ngrain, &dmean, &dvar, &theta, &dtheta, &temp, &dtemp})
+  for (double **field : {&ngrain, &dmean, &dvar, &theta, &dtheta, &temp, &dtemp, &mgrain0, &fvol0})
     memory->destroy(*field);
 
   // Atom keeps its peratom table across atom_style commands; do not leave it pointing
   // into this object.
-  for (const char *own : {"ngrain", "dmean", "dvar", "theta", "dtheta", "temp", "dtemp"})
+  for (const char *own :
+       {"ngrain", "dmean", "dvar", "theta", "dtheta", "temp", "dtemp", "mgrain0", "fvol0"})
     if (auto *entry = compat::find_peratom(atom, own)) entry->address = &orphaned_field;
 }
 
@@ -109,6 +119,12 @@ AtomVecSDPH *AtomVecSDPH::of(Atom *atom)
     for (int k = 0; k < hybrid->nstyles; k++)
       if (auto *sdph = dynamic_cast<AtomVecSDPH *>(hybrid->styles[k])) return sdph;
   return nullptr;
+}
+
+double AtomVecSDPH::liquid_mass(int i) const
+{
+  if (!is_wet(i)) return 0.0;
+  return std::max(rmass[i] - ngrain[i] * (1.0 - fvol0[i]) * mgrain0[i], 0.0);
 }
 
 /* ----------------------------------------------------------------------
@@ -184,6 +200,7 @@ void AtomVecSDPH::data_atom_post(int ilocal)
   }
   vest[ilocal][0] = vest[ilocal][1] = vest[ilocal][2] = 0.0;
   drho[ilocal] = dtheta[ilocal] = dtemp[ilocal] = 0.0;
+  mgrain0[ilocal] = fvol0[ilocal] = 0.0;    // not in data files: a dry group until set_sdph
 }
 
 /* ----------------------------------------------------------------------
@@ -231,12 +248,12 @@ int AtomVecSDPH::property_atom(compat::PropertyName name)
 
 void AtomVecSDPH::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
 {
-  const double *const sources[num_properties] = {rho,   drho,   ngrain, dmean, dvar,
-                                                 theta, dtheta, temp,   dtemp};
+  const double *const sources[num_properties] = {rho,    drho, ngrain, dmean,   dvar,  theta,
+                                                 dtheta, temp, dtemp,  mgrain0, fvol0, nullptr};
   if (index < 0 || index >= num_properties) return;
   const double *field = sources[index];
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   for (int i = 0, n = 0; i < nlocal; i++, n += nvalues)
-    buf[n] = (mask[i] & groupbit) ? field[i] : 0.0;
+    buf[n] = !(mask[i] & groupbit) ? 0.0 : field ? field[i] : liquid_mass(i);
 }

@@ -57,6 +57,12 @@ class AtomVecSDPH : public AtomVec {
   // with Atom::add_peratom() so the generic AtomVec machinery grows, communicates and
   // stores them.  Public so that SDPH styles can reach them via sdph::fields().
   double *ngrain, *dmean, *dvar, *theta, *dtheta, *temp, *dtemp;
+  // Wet grains (PHYSICS.md section 7): initial grain mass m_0 and volatile mass fraction f_v0
+  // (0 0: a dry group).  The liquid left follows from rmass (sdph::wet_grain_of_particle).
+  double *mgrain0, *fvol0;
+  bool is_wet(int i) const { return fvol0[i] > 0.0; }
+  // liquid mass of particle i: rmass - ngrain (1 - f_v0) m_0, >= 0 (0 for a dry group)
+  double liquid_mass(int i) const;
 
  private:
   double *rmass, *rho, *drho;

@@ -44,8 +44,10 @@ class SetSDPH : public Command {
  private:
   void assign(const std::string &keyword, const char *value);
   void derive(const std::string &keyword, const char *value);
+  void derive_wet(const char *core_density, const char *liquid_density);
   void per_atom_values(const std::string &keyword, const char *value, double *values);
-  void check_range(const std::string &keyword, const double *field, bool strictly_positive);
+  void check_range(const std::string &keyword, const double *field, bool strictly_positive,
+                   bool at_most_one = false);
 
   int igroup = -1, groupbit = 0;
 };
