@@ -312,6 +312,85 @@ double d2_law_diameter_squared(const LiquidProperties &liquid, double d0, double
   return std::max(d0 * d0 - slope * time, 0.0);
 }
 
+double particle_grain_density(double particle_mass, double grains_per_particle, double dmean,
+                              double dvar, int dimension)
+{
+  return particle_mass / (grains_per_particle * mean_grain_volume(dmean, dvar, dimension));
+}
+
+double boiling_vapour_mass(double particle_mass, double heat_capacity, double temp,
+                           double boiling_temp, double latent_heat)
+{
+  if (!(temp > boiling_temp)) return 0.0;
+  const double sensible = heat_capacity * (temp - boiling_temp);
+  return particle_mass * sensible / (latent_heat + sensible);
+}
+
+namespace {
+
+  // dm/dt of the mean grain by Ranz-Marshall diffusion (eqs. 4-7), with the Sauter diameter
+  // of the distribution for Re, Sh and k_c and its mean exchange area (PHYSICS.md section 6).
+  EvaporationRate diffusion_rate(const LiquidProperties &liquid, const WetGrain &grain,
+                                 const WetParticle &p, const GasAtParticle &gas, int dimension)
+  {
+    const double d32 = sauter_diameter(p.dmean, p.dvar, dimension);
+    const double re = gas.density * d32 * gas.slip / gas.viscosity;
+    const double sc = schmidt_number(gas.viscosity, gas.density, liquid.vapour_diffusivity);
+    const double kc =
+        mass_transfer_coefficient(ranz_marshall_sherwood(re, sc), liquid.vapour_diffusivity, d32);
+    const double area = mean_grain_exchange_area(p.dmean, p.dvar, dimension);
+    const double cg = gas_vapour_concentration(
+        vapour_mole_fraction(gas.vapour_mass_fraction, liquid.molar_mass, gas.air_molar_mass),
+        gas.absolute_pressure, gas.temp);
+    return grain_evaporation_rate(liquid, grain, p.temp, kc, area, cg, 0.0);
+  }
+
+}    // namespace
+
+ParticleEvaporationStep evaporate_particle(const LiquidProperties &liquid, const WetParticle &p,
+                                           const GasAtParticle &gas, int dimension, double dt)
+{
+  ParticleEvaporationStep out;
+  out.mass = p.mass;
+  out.temp = p.temp;
+  out.dmean = p.dmean;
+  out.dvar = p.dvar;
+  WetGrain grain =
+      wet_grain_of_particle(p.mass, p.grains, p.grain_mass0, p.volatile_fraction0, p.core_density);
+  const double latent = kirchhoff_latent_heat(liquid.latent_heat, gas.heat_capacity,
+                                              p.heat_capacity, p.temp, liquid.boiling_temp);
+  const double liquid_before = grain.liquid_mass;
+  if (p.temp >= liquid.boiling_temp) {
+    out.regime = grain.liquid_mass > 0.0 ? EvaporationRegime::boiling : EvaporationRegime::dry;
+    const double wanted =
+        boiling_vapour_mass(p.mass, p.heat_capacity, p.temp, liquid.boiling_temp, latent);
+    if (out.regime == EvaporationRegime::dry || wanted == 0.0) return out;
+    advance_grain_liquid(grain, -std::min(wanted / p.grains, grain.liquid_mass), 1.0);
+  } else {
+    const EvaporationRate rate = diffusion_rate(liquid, grain, p, gas, dimension);
+    out.regime = rate.regime;
+    out.clipped = rate.clipped;
+    if (rate.mass_rate == 0.0) return out;
+    advance_grain_liquid(grain, rate.mass_rate, dt);
+  }
+  // v from the liquid's change (not m - m', which would add round-off of the whole mass)
+  out.vapour_mass = p.grains * (liquid_before - grain.liquid_mass);
+  out.mass = p.mass - out.vapour_mass;
+  // a grain without core that lost all its liquid is gone: mass 0, the caller stops
+  if (grain.core_mass <= 0.0 && grain.liquid_mass <= 0.0) out.mass = 0.0;
+  if (out.mass > 0.0) out.temp = p.temp - out.vapour_mass * latent / (out.mass * p.heat_capacity);
+  out.vapour_enthalpy = out.vapour_mass * gas.heat_capacity * p.temp;
+  out.latent_heat_held = out.vapour_mass *
+      kirchhoff_latent_heat(liquid.latent_heat, gas.heat_capacity, p.heat_capacity, 0.0,
+                            liquid.boiling_temp);
+  const double relative_variance = p.dvar / (p.dmean * p.dmean);
+  const GrainSize size =
+      grain_size_from_volume(wet_grain_volume(grain, liquid.density), relative_variance, dimension);
+  out.dmean = size.dmean;
+  out.dvar = size.dvar;
+  return out;
+}
+
 WetBulb wet_bulb_temperature(const LiquidProperties &liquid, double heat_transfer_coeff,
                              double mass_transfer_coeff, double gas_temp, double gas_concentration)
 {

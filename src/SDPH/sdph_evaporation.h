@@ -195,6 +195,59 @@ double kirchhoff_latent_heat(double latent_heat_at_reference, double vapour_heat
 double d2_law_diameter_squared(const LiquidProperties &liquid, double d0, double surface_temp,
                                double time);
 
+// Mean density of the grains of a particle now, m_p / (n V_g(dmean, dvar)): the rho_s of a wet
+// group in alpha_s = rho / rho_s (pair sdph/ktgf) and in its solids volume (fix fvm/gas), since
+// the grain's density changes as its liquid goes (dmean and dvar follow the grain volume).
+double particle_grain_density(double particle_mass, double grains_per_particle, double dmean,
+                              double dvar, int dimension);
+
+// Boiling (PHYSICS.md section 7): a wet particle of mass m, heat capacity c_s and temperature
+// T > T_bp releases the vapour v that brings it back to T_bp with the latent heat L (the heat
+// that raised it above T_bp goes into the latent heat): (m - v) c_s (T - T_bp) = v L, i.e.
+// v = m c_s (T - T_bp) / (L + c_s (T - T_bp)); 0 at or below T_bp.
+double boiling_vapour_mass(double particle_mass, double heat_capacity, double temp,
+                           double boiling_temp, double latent_heat);
+
+// The wet state of one particle (atom_style sdph: rmass, ngrain, mgrain0, fvol0, dmean, dvar,
+// temp; core density = the type's rho_s, c_s the type's heat capacity).
+struct WetParticle {
+  double mass = 0.0, grains = 0.0, grain_mass0 = 0.0, volatile_fraction0 = 0.0;
+  double core_density = 0.0, dmean = 0.0, dvar = 0.0, temp = 0.0, heat_capacity = 0.0;
+};
+// The gas at the particle (interpolated from the grid) for its mass transfer.
+struct GasAtParticle {
+  double temp = 0.0;                        // T_g [K]
+  double vapour_mass_fraction = 0.0;        // Y
+  double density = 0.0, viscosity = 0.0;    // rho_g, mu_g
+  double slip = 0.0;                        // |v_g - v_s| [m/s]
+  double absolute_pressure = 0.0;           // p_abs [Pa]
+  double heat_capacity = 0.0;               // c_p,g: the vapour's in the gas energy equation
+  double air_molar_mass = kMolarMassDryAir;
+};
+// One particle time step of evaporation (PHYSICS.md section 7 with its energy balance made
+// exact, doc/fix_fvm_gas_energy.rst "Evaporation"): below T_vap nothing; T_vap <= T < T_bp
+// Ranz-Marshall diffusion (Sh of the grain's Reynolds number rho_g d32 slip / mu_g, k_c = Sh
+// D_v / d32, the mean exchange area of the distribution, C_g of Y, p_abs and T_g), the
+// liquid held in [0, capacity]; T >= T_bp boiling (boiling_vapour_mass).  The vapour v leaves
+// at T with the grain's sensible enthalpy c_s T and takes the latent heat
+//   L(T) = kirchhoff_latent_heat(h_fg, c_p,g, c_s, T, T_bp)   (h_fg of the file is at T_bp),
+// so m' c_s T' = m c_s T - v (c_s T + L); the gas receives v c_p,g T, and h_fg,0 v (the latent
+// heat at 0 K, the reference of every enthalpy here) is held by the vapour:
+//   m c_s T = m' c_s T' + vapour_enthalpy + latent_heat_held   (exactly, per step).
+// The grain then has V_g = V_core + m_liq / rho_l with sqrt(dvar)/dmean kept.  A grain without
+// core (f_v0 = 1) that loses all its liquid returns mass 0 (temp unchanged): the caller stops.
+struct ParticleEvaporationStep {
+  double vapour_mass = 0.0;         // v [kg] released over the step (< 0: condensed)
+  double mass = 0.0, temp = 0.0;    // the particle after the step
+  double dmean = 0.0, dvar = 0.0;
+  double vapour_enthalpy = 0.0;     // v c_p,g T [J] to the gas
+  double latent_heat_held = 0.0;    // v h_fg,0 [J]
+  EvaporationRegime regime = EvaporationRegime::inactive;
+  bool clipped = false;    // condensation refused (grain at capacity)
+};
+ParticleEvaporationStep evaporate_particle(const LiquidProperties &liquid, const WetParticle &p,
+                                           const GasAtParticle &gas, int dimension, double dt);
+
 // Wet-bulb temperature of a wet grain: the root of the steady balance
 //   h (T_g - T_wb) = k_c M_w (C_s(T_wb) - C_g) h_fg
 // with heat-transfer coefficient h [W/m2/K] and k_c [m/s] per unit exchange area, found by

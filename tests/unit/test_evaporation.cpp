@@ -545,3 +545,120 @@ TEST(Evaporation, WetGrainFromTheParticleState)
   EXPECT_EQ(drop.core_volume, 0.0);
   EXPECT_NEAR(sdph::wet_grain_current_density(drop, w.density), w.density, 1e-12);
 }
+
+namespace {
+
+// A particle of 50 wet grains (dmean 1 mm, 10 % spread, 20 % water on a 2500 kg/m3 core) and
+// the gas at it: dry air at 400 K, 1 m/s slip.
+sdph::WetParticle wet_particle(double temp, int dimension)
+{
+  sdph::WetParticle p;
+  p.grains = 50.0;
+  p.volatile_fraction0 = 0.2;
+  p.core_density = 2500.0;
+  p.dmean = 1e-3;
+  p.dvar = 1e-8;
+  p.temp = temp;
+  p.heat_capacity = 840.0;
+  const double volume = sdph::mean_grain_volume(p.dmean, p.dvar, dimension);
+  p.grain_mass0 = sdph::wet_grain_density(2500.0, 998.0, 0.2) * volume;
+  p.mass = p.grains * p.grain_mass0;
+  return p;
+}
+
+sdph::GasAtParticle dry_air(double temp)
+{
+  sdph::GasAtParticle g;
+  g.temp = temp;
+  g.vapour_mass_fraction = 0.0;
+  g.density = 1.0;
+  g.viscosity = 2.3e-5;
+  g.slip = 1.0;
+  g.absolute_pressure = 101325.0;
+  g.heat_capacity = 1010.0;
+  return g;
+}
+
+}    // namespace
+
+// One particle step in each regime: the enthalpy identity m c_s T = m' c_s T' + v c_p,g T +
+// v h_fg,0 holds to round-off (measured 1e-16 relative; tolerance 1e-14), diffusion gives
+// v = -n dm/dt dt of the Ranz-Marshall rate with the Sauter diameter, boiling brings the
+// particle back to T_bp exactly, and the size follows the grain volume with sqrt(dvar)/dmean
+// kept.
+TEST(Evaporation, ParticleStepClosesTheEnthalpyBudget)
+{
+  const sdph::LiquidProperties w = water();
+  for (int dim : {2, 3}) {
+    for (double temp : {250.0, 330.0, 373.16, 380.0}) {
+      const sdph::WetParticle p = wet_particle(temp, dim);
+      const sdph::GasAtParticle g = dry_air(400.0);
+      const double dt = 1e-3;
+      const sdph::ParticleEvaporationStep s = sdph::evaporate_particle(w, p, g, dim, dt);
+      const double before = p.mass * p.heat_capacity * p.temp;
+      const double after =
+          s.mass * p.heat_capacity * s.temp + s.vapour_enthalpy + s.latent_heat_held;
+      EXPECT_NEAR(after, before, 1e-14 * before) << dim << "-D at " << temp << " K";
+      EXPECT_NEAR(s.vapour_mass, p.mass - s.mass, 1e-15 * p.mass);
+      EXPECT_NEAR(s.latent_heat_held, s.vapour_mass * (2.257e6 - (1010.0 - 840.0) * 373.15),
+                  1e-9 * std::fabs(s.latent_heat_held) + 1e-30);
+      if (temp < 273.15) {
+        EXPECT_EQ(s.regime, sdph::EvaporationRegime::inactive);
+        EXPECT_EQ(s.vapour_mass, 0.0);
+        continue;
+      }
+      EXPECT_GT(s.vapour_mass, 0.0);
+      EXPECT_NEAR(std::sqrt(s.dvar) / s.dmean, 0.1, 1e-13);
+      const sdph::WetGrain left =
+          sdph::wet_grain_of_particle(s.mass, p.grains, p.grain_mass0, 0.2, 2500.0);
+      EXPECT_NEAR(sdph::mean_grain_volume(s.dmean, s.dvar, dim),
+                  sdph::wet_grain_volume(left, 998.0), 1e-12 * sdph::wet_grain_volume(left, 998.0));
+      if (temp >= 373.15) {
+        EXPECT_EQ(s.regime, sdph::EvaporationRegime::boiling);
+        EXPECT_NEAR(s.temp, 373.15, 1e-10);
+        continue;
+      }
+      EXPECT_EQ(s.regime, sdph::EvaporationRegime::diffusion);
+      const double d32 = sdph::sauter_diameter(p.dmean, p.dvar, dim);
+      const double re = 1.0 * d32 * 1.0 / 2.3e-5;
+      const double kc = sdph::mass_transfer_coefficient(
+          sdph::ranz_marshall_sherwood(re, sdph::schmidt_number(2.3e-5, 1.0, w.vapour_diffusivity)),
+          w.vapour_diffusivity, d32);
+      const double rate = kc * sdph::mean_grain_exchange_area(p.dmean, p.dvar, dim) * w.molar_mass *
+          sdph::surface_vapour_concentration(w, temp);
+      EXPECT_NEAR(s.vapour_mass, p.grains * rate * dt, 1e-12 * s.vapour_mass) << dim << " " << temp;
+      EXPECT_LT(s.temp, temp);
+    }
+  }
+}
+
+// Boiling of a particle far above T_bp with little liquid: it dries to its core exactly and
+// keeps the rest of the heat (T stays above T_bp); a dry particle does nothing.
+TEST(Evaporation, BoilingParticleDriesToItsCoreAndStops)
+{
+  const sdph::LiquidProperties w = water();
+  // 2000 K: c_s (T - T_bp) = 1.37e6 J/kg, more than the 20 % liquid can take
+  sdph::WetParticle p = wet_particle(2000.0, 3);
+  const sdph::GasAtParticle g = dry_air(2000.0);
+  const sdph::ParticleEvaporationStep s = sdph::evaporate_particle(w, p, g, 3, 1e-3);
+  EXPECT_EQ(s.regime, sdph::EvaporationRegime::boiling);
+  EXPECT_NEAR(s.mass, p.grains * 0.8 * p.grain_mass0, 1e-15 * p.mass);
+  EXPECT_NEAR(s.vapour_mass, p.grains * 0.2 * p.grain_mass0, 1e-15 * p.mass);
+  EXPECT_GT(s.temp, 373.15);
+  // the core: V_core = 0.8 m_0 / 2500
+  EXPECT_NEAR(sdph::mean_grain_volume(s.dmean, s.dvar, 3), 0.8 * p.grain_mass0 / 2500.0,
+              1e-12 * p.grain_mass0 / 2500.0);
+  p.mass = s.mass;
+  p.temp = s.temp;
+  p.dmean = s.dmean;
+  p.dvar = s.dvar;
+  const sdph::ParticleEvaporationStep again = sdph::evaporate_particle(w, p, g, 3, 1e-3);
+  EXPECT_EQ(again.regime, sdph::EvaporationRegime::dry);
+  EXPECT_EQ(again.vapour_mass, 0.0);
+  EXPECT_EQ(again.temp, p.temp);
+  EXPECT_EQ(sdph::boiling_vapour_mass(1.0, 840.0, 370.0, 373.15, 2.257e6), 0.0);
+  // 1 kg at 1 K above T_bp: v = 840 / (2.257e6 + 840)
+  EXPECT_NEAR(sdph::boiling_vapour_mass(1.0, 840.0, 374.15, 373.15, 2.257e6),
+              840.0 / (2.257e6 + 840.0), 1e-18);
+  EXPECT_NEAR(sdph::particle_grain_density(2.0, 4.0, 1e-3, 0.0, 3), 0.5 / (M_PI / 6 * 1e-9), 1e-6);
+}
