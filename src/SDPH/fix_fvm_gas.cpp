@@ -35,6 +35,7 @@
 #include "input.h"
 #include "math_const.h"
 #include "memory.h"
+#include "modify.h"
 #include "pair.h"
 #include "timer.h"
 #include "update.h"
@@ -64,6 +65,8 @@ namespace {
 constexpr int kVectorSize = 17;            // elements 1-17
 constexpr int kEnergyVectorSize = 6;       // 18-23: energy yes (0 otherwise)
 constexpr int kUnconvergedElement = 23;    // 24: gas steps whose SIMPLEC stopped unconverged
+constexpr int kEvaporationElement = 32;    // 33-36: evaporation (species with wet groups)
+constexpr int kEvaporationVectorSize = 4;
 }    // namespace
 
 // one coupled particle in a coupling pass (couple)
@@ -90,10 +93,14 @@ struct FixFVMGas::AtomArrays {
   const double *rho_s_type;    // per type from pair sdph/ktgf (nullptr: keyword or DEM)
   const double *c_s_type;      // energy yes: per type from the pair (nullptr: keyword)
   double *temp;                // energy yes: the particles' temperature
+  AtomVecSDPH *sdph;           // atom_style sdph (its wet state), nullptr for DEM spheres
+  const double *fvol0;         // the volatile fraction of wet groups (nullptr: DEM spheres)
   // a DEM sphere: atom_style sphere, or with atom_style hybrid sdph sphere an atom without
   // grains (dmean 0, as create_atoms and the data file leave the spheres)
   bool is_dem(int i) const { return !dmean || (radius && !(dmean[i] > 0.0)); }
   double diameter(int i) const { return is_dem(i) ? 2.0 * radius[i] : dmean[i]; }
+  // a group of wet grains (set_sdph fvol0 > 0), which fix fvm/gas dries with species
+  bool is_wet(int i) const { return fvol0 && !is_dem(i) && fvol0[i] > 0.0; }
 };
 
 /* ---------------------------------------------------------------------- */
@@ -106,7 +113,7 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = kUnconvergedElement + 1;
+  size_vector = kEvaporationElement + kEvaporationVectorSize;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
@@ -184,14 +191,16 @@ int FixFVMGas::maxsize_restart()
 
 int FixFVMGas::setmask()
 {
-  // DEM spheres with energy yes: this fix integrates their temperature d_temp
-  return POST_FORCE | (set.energy && !set.sdph_atoms ? INITIAL_INTEGRATE : 0);
+  // DEM spheres with energy yes: this fix integrates their temperature d_temp; wet groups
+  // lose their liquid at the start of a step
+  return POST_FORCE | ((set.energy && !set.sdph_atoms) || evaporating() ? INITIAL_INTEGRATE : 0);
 }
 
 // DEM spheres (energy yes): predictor of the trapezoidal rule, T* = T + dt Q_prev / (m c_s),
 // as fix sdph does for temp; post_force adds dt/2 (Q - Q_prev) / (m c_s).
 void FixFVMGas::initial_integrate(int)
 {
+  if (evaporating()) evaporate();
   if (!energy_eq || set.sdph_atoms) return;
   double *temp = particle_temp();
   const double *c_s_type = pair_c_s();
@@ -244,14 +253,22 @@ double FixFVMGas::particle_c_s(int i, const double *c_s_type) const
 
 double FixFVMGas::particle_rho_s(int i, const AtomArrays &a) const
 {
-  const double *rho_s_type = a.rho_s_type;
   if (a.is_dem(i)) {
     const double r = atom->radius[i];
     const double v = domain->dimension == 2 ? MY_PI * r * r : 4.0 * MY_PI / 3.0 * r * r * r;
     return atom->rmass[i] / v;
   }
-  if (rho_s_type) return rho_s_type[atom->type[i]];
-  return set.rho_s;
+  // a wet group: its grains' density now (they shrink and lighten as they dry)
+  if (a.is_wet(i))
+    return sdph::particle_grain_density(a.rmass[i], a.sdph->ngrain[i], a.dmean[i], a.dvar[i],
+                                        domain->dimension);
+  return core_density(i, a);
+}
+
+// the material density of the type (of the dry core of a wet group)
+double FixFVMGas::core_density(int i, const AtomArrays &a) const
+{
+  return a.rho_s_type ? a.rho_s_type[atom->type[i]] : set.rho_s;
 }
 
 FixFVMGas::AtomArrays FixFVMGas::atom_arrays() const
@@ -265,6 +282,8 @@ FixFVMGas::AtomArrays FixFVMGas::atom_arrays() const
   a.radius = atom->radius_flag ? atom->radius : nullptr;
   if (set.sdph_atoms) {
     auto *avec = AtomVecSDPH::of(atom);
+    a.sdph = avec;
+    a.fvol0 = avec->fvol0;
     a.dmean = avec->dmean;
     a.dvar = avec->dvar;
     a.theta = avec->theta;
@@ -583,6 +602,7 @@ void FixFVMGas::setup(int)
 {
   follow_decomposition();    // a `balance` command since the last run
   if (energy_eq) check_particle_temperatures();
+  if (set.sdph_atoms) check_wet_atoms();
   unconverged_at_run_start = record.unconverged_steps;
   gas_steps_this_run = 0;
   worst_residuals[0] = worst_residuals[1] = 0.0;
@@ -682,8 +702,12 @@ void FixFVMGas::couple(bool allow_solve)
   if (gas_step && set.two_way) deposit_drag(npc);
   // 2b. gas-solids heat (energy yes, PHYSICS.md section 6)
   if (energy_eq) exchange_heat(npc, allow_solve, a);
-  // 3. the gas step with those sources
-  if (gas_step) advance_gas();
+  // 3. the gas step with those sources (the vapour's momentum is handed over with the drag)
+  if (gas_step) {
+    advance_gas();
+    for (std::size_t n = 0; n < npc; n++)
+      for (int d = 0; d < 3; d++) stored[pcs[n].i][kVapourMomentumX + d] = 0.0;
+  }
   // 4. grid -> particles: drag, pressure-gradient force, phi_gs and heat
   apply_to_particles(npc, allow_solve, a);
   record.last_force_step = step;
@@ -790,6 +814,7 @@ void FixFVMGas::compute_drag(std::size_t npc, const AtomArrays &a)
 void FixFVMGas::deposit_drag(std::size_t npc)
 {
   const Block &b = solver->block;
+  const double dt_gas = update->dt * set.nevery;
   for (int d = 0; d < b.dim; d++) {
     std::fill(drag.k[d].begin(), drag.k[d].end(), 0.0);
     std::fill(drag.s[d].begin(), drag.s[d].end(), 0.0);
@@ -797,7 +822,9 @@ void FixFVMGas::deposit_drag(std::size_t npc)
   for (std::size_t n = 0; n < npc; n++) {
     const ParticleCoupling &pc = pcs[n];
     double ks[3];
-    for (int d = 0; d < b.dim; d++) ks[d] = pc.k * pc.vstar[d];
+    // with the momentum S v_s of the vapour released since the last gas step (PHYSICS.md 7)
+    for (int d = 0; d < b.dim; d++)
+      ks[d] = pc.k * pc.vstar[d] + stored[pc.i][kVapourMomentumX + d] / dt_gas;
     sdph::fvm::deposit_faces(b, pc.st, pc.k, drag.k, ks, drag.s);
   }
 }
@@ -974,6 +1001,144 @@ void FixFVMGas::apply_to_particles(std::size_t npc, bool allow_solve, const Atom
   record_coupling_force(fsum);
 }
 
+/* ----------------------------------------------------------------------
+   evaporation of wet groups (species; PHYSICS.md section 7, doc/fix_fvm_gas_energy.rst
+   "Evaporation")
+------------------------------------------------------------------------- */
+
+FixFVMGas::VapourField FixFVMGas::vapour_field() const
+{
+  return {};
+}
+
+// species with atom_style sdph: the wet groups of the fix group dry
+bool FixFVMGas::evaporating() const
+{
+  return set.sdph_atoms && energy_eq && vapour_field().liquid;
+}
+
+// Every wet group of the fix group must be able to evaporate: an atom_style sdph group (not a
+// DEM sphere) with a usable wet state, and a liquid from the species keyword.
+void FixFVMGas::check_wet_atoms() const
+{
+  const AtomArrays a = atom_arrays();
+  const VapourField vf = vapour_field();
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(a.mask[i] & groupbit) || !(a.fvol0[i] > 0.0)) continue;
+    if (a.is_dem(i))
+      error->one(FLERR,
+                 "fix fvm/gas: atom {} is a DEM sphere with fvol0 {}: only atom_style sdph groups "
+                 "(dmean > 0) evaporate",
+                 atom->tag[i], a.fvol0[i]);
+    if (!vf.liquid || !energy_eq)
+      error->one(FLERR,
+                 "fix fvm/gas: atom {} is wet (fvol0 {}) but there is no liquid data for its "
+                 "evaporation: give the keywords energy yes and species NAME file LIQUID",
+                 atom->tag[i], a.fvol0[i]);
+    const sdph::WetParticle p{a.rmass[i], a.sdph->ngrain[i],  a.sdph->mgrain0[i],
+                              a.fvol0[i], core_density(i, a), a.dmean[i],
+                              a.dvar[i],  a.temp[i],          particle_c_s(i, a.c_s_type)};
+    const std::string problem = sdph::check_wet_particle(p, vf.liquid->density, domain->dimension);
+    if (!problem.empty())
+      error->one(FLERR, "fix fvm/gas: wet atom {} (set_sdph fvol0, mgrain0): {}", atom->tag[i],
+                 problem);
+  }
+  if (evaporating()) check_fix_order();
+}
+
+// The liquid goes at the start of a step, before fix sdph's predictor takes the temperature
+// rate: fix sdph must come after this fix (evaporate()).
+void FixFVMGas::check_fix_order() const
+{
+  const int me = modify->find_fix(id);
+  for (int k = 0; k < me; k++)
+    if (strcmp(modify->fix[k]->style, "sdph") == 0)
+      error->all(FLERR,
+                 "fix fvm/gas: with evaporation define fix fvm/gas before fix {} (sdph): the "
+                 "grains lose their liquid at the start of a step, before fix sdph integrates",
+                 modify->fix[k]->id);
+}
+
+// At the start of a step (before fix sdph): each wet group of the fix group evaporates over the
+// step with the gas of the last gas step at its position (sdph::evaporate_particle); the vapour,
+// its enthalpy and momentum go to the gas with the weights of the drag and heat.  A mass change
+// here, before the forces of the step, keeps a run split in two equal to an unbroken one.
+void FixFVMGas::evaporate()
+{
+  const VapourField vf = vapour_field();
+  const AtomArrays a = atom_arrays();
+  const std::size_t npc = make_stencils(a);
+  interpolate_gas_state(npc, solver->u, a);
+  int boiling = 0;
+  for (std::size_t n = 0; n < npc; n++)
+    if (a.is_wet(pcs[n].i)) release_vapour(pcs[n], a, vf, boiling);
+  double *fields[2] = {vf.pending->data(), energy_eq->pending.data()};
+  exchange->add_halo(solver->block, fields, 2);
+  boiling_last_step = boiling;
+}
+
+// One wet group: the new mass, temperature and grain size; rho follows the mass (the group's
+// SPH volume m / rho is kept: its grains shrink in place); the temperature rate of the last
+// step, which fix sdph applies once more, is rescaled so that it brings the same heat.
+void FixFVMGas::release_vapour(const ParticleCoupling &pc, const AtomArrays &a,
+                               const VapourField &vf, int &boiling)
+{
+  const Block &b = solver->block;
+  const int i = pc.i;
+  sdph::GasAtParticle gas;
+  gas.temp = sdph::fvm::interpolate_cell(b, pc.st, energy_eq->T);
+  gas.vapour_mass_fraction = sdph::fvm::interpolate_cell(b, pc.st, *vf.y);
+  gas.density = pc.rho_g;
+  gas.viscosity = set.mu_g;
+  gas.slip = pc.slip;
+  gas.absolute_pressure = vf.absolute_pressure;
+  gas.heat_capacity = set.cp_g;
+  gas.air_molar_mass = set.ideal_gas ? set.molar_mass : sdph::kMolarMassDryAir;
+  AtomVecSDPH &s = *a.sdph;
+  const sdph::WetParticle p{a.rmass[i], s.ngrain[i],        s.mgrain0[i],
+                            a.fvol0[i], core_density(i, a), a.dmean[i],
+                            a.dvar[i],  a.temp[i],          particle_c_s(i, a.c_s_type)};
+  const sdph::ParticleEvaporationStep step =
+      sdph::evaporate_particle(*vf.liquid, p, gas, b.dim, update->dt);
+  if (step.clipped) stored[i][kClips] += 1.0;
+  if (step.regime == sdph::EvaporationRegime::boiling) boiling++;
+  if (step.vapour_mass == 0.0) return;
+  if (!(step.mass > 0.0))
+    error->one(FLERR,
+               "fix fvm/gas: atom {} (grains without a core, fvol0 1) has evaporated completely "
+               "at step {}: give the grains a core (fvol0 < 1) or delete the group before",
+               atom->tag[i], update->ntimestep);
+  atom->rho[i] *= step.mass / p.mass;
+  a.dtemp[i] *= p.mass / step.mass;
+  a.rmass[i] = step.mass;
+  a.temp[i] = step.temp;
+  s.dmean[i] = step.dmean;
+  s.dvar[i] = step.dvar;
+  sdph::fvm::deposit_cell(b, pc.st, step.vapour_mass, *vf.pending);
+  sdph::fvm::deposit_cell(b, pc.st, step.vapour_enthalpy, energy_eq->pending);
+  for (int d = 0; d < b.dim; d++) stored[i][kVapourMomentumX + d] += step.vapour_mass * a.v[i][d];
+  stored[i][kLatentHeld] += step.latent_heat_held;
+}
+
+// Thermo outputs of evaporation (vector elements 33-36, doc/fix_fvm_gas_energy.rst): liquid
+// left in the fix group's wet groups [kg], latent heat held by the vapour they released [J,
+// h_fg,0 per kg, cumulative], condensation clips (cumulative), groups boiling at the last step.
+double FixFVMGas::evaporation_vector(int n)
+{
+  if (!set.sdph_atoms || n >= kEvaporationVectorSize) return 0.0;
+  const AtomVecSDPH *avec = AtomVecSDPH::of(atom);
+  double local[kEvaporationVectorSize] = {0.0, 0.0, 0.0, static_cast<double>(boiling_last_step)};
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    local[0] += avec->liquid_mass(i);
+    local[1] += stored[i][kLatentHeld];
+    local[2] += stored[i][kClips];
+  }
+  double total[kEvaporationVectorSize];
+  MPI_Allreduce(local, total, kEvaporationVectorSize, MPI_DOUBLE, MPI_SUM, world);
+  return total[n];
+}
+
 void FixFVMGas::check_finite(const char *where)
 {
   const sdph::fvm::GasSolver &s = *solver;
@@ -1063,6 +1228,7 @@ double FixFVMGas::compute_vector(int n)
       return coupling_totals()[3];
     default:
       if (n == kUnconvergedElement) return static_cast<double>(record.unconverged_steps);
+      if (n >= kEvaporationElement) return evaporation_vector(n - kEvaporationElement);
       return n >= kVectorSize ? energy_vector(n - kVectorSize) : 0.0;
   }
 }

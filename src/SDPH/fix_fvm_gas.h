@@ -38,6 +38,7 @@ FixStyle(fvm/gas,FixFVMGas);
 #include "fix.h"
 #include "fvm_gas_output.h"
 #include "fvm_gas_settings.h"
+#include "sdph_evaporation.h"
 #include "sdph_fvm_coupling.h"
 
 #include <array>
@@ -122,7 +123,22 @@ class FixFVMGas : public Fix {
   // A run's setup at that same step (a second `run`, or after read_restart) re-applies
   // them instead of recomputing from the full-step velocity, so that split runs continue
   // exactly like unbroken ones.
-  enum StoredColumn { kForceX, kForceY, kForceZ, kThetaSource, kHeat, kStored };
+  // Evaporation (wet groups with species) adds: the momentum of the vapour released since the
+  // last gas step (handed to the gas with the drag), the latent heat held by the vapour the
+  // atom released (h_fg,0 v, cumulative) and its condensation clips.
+  enum StoredColumn {
+    kForceX,
+    kForceY,
+    kForceZ,
+    kThetaSource,
+    kHeat,
+    kVapourMomentumX,
+    kVapourMomentumY,
+    kVapourMomentumZ,
+    kLatentHeld,
+    kClips,
+    kStored
+  };
   double **stored = nullptr;
   double signature_at_force[2];    // position_signature at the end of the last run (NaN: unknown)
   void position_signature(double *signature) const;
@@ -137,6 +153,24 @@ class FixFVMGas : public Fix {
   const double *pair_rho_s() const;
   double particle_c_s(int i, const double *c_s_type) const;
   double particle_rho_s(int i, const AtomArrays &a) const;
+
+  // evaporation of wet groups (species; PHYSICS.md section 7, doc/fix_fvm_gas_energy.rst)
+  struct VapourField {
+    const sdph::LiquidProperties *liquid = nullptr;    // nullptr: no species, no evaporation
+    const std::vector<double> *y = nullptr;            // cell vapour mass fraction
+    std::vector<double> *pending = nullptr;            // kg of vapour per cell for the gas step
+    double absolute_pressure = 0.0;
+  };
+  VapourField vapour_field() const;
+  bool evaporating() const;
+  double core_density(int i, const AtomArrays &a) const;
+  void check_wet_atoms() const;
+  void check_fix_order() const;
+  void evaporate();
+  void release_vapour(const ParticleCoupling &pc, const AtomArrays &a, const VapourField &vf,
+                      int &boiling);
+  int boiling_last_step = 0;    // this rank's boiling groups at the last evaporation
+  double evaporation_vector(int n);
 
   // the steps of a coupling pass (couple)
   void couple(bool allow_solve);

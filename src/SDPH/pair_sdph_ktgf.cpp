@@ -47,6 +47,7 @@
 #include "neighbor.h"
 #include "potential_file_reader.h"
 #include "sdph_conduction.h"
+#include "sdph_evaporation.h"
 #include "sdph_kernel.h"
 #include "timer.h"
 #include "tokenizer.h"
@@ -684,6 +685,7 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
   auto *avec = AtomVecSDPH::of(atom);
   double *rho = atom->rho, **vest = atom->vest;
   double *theta = avec->theta, *dtheta = avec->dtheta, *dmean = avec->dmean;
+  const double *rmass = atom->rmass, *ngrain = avec->ngrain, *dvar = avec->dvar;
   const int *type = atom->type;
   const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
@@ -699,7 +701,11 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
       pressure[i] = packing_rho2[i] = 0.0;
       continue;
     }
-    const sdph::SolidsMaterial m = material(itype);
+    sdph::SolidsMaterial m = material(itype);
+    // a wet group (PHYSICS.md 7): its grains' density changes as they dry, rho_s is theirs now
+    if (avec->is_wet(i))
+      m.rho_s =
+          sdph::particle_grain_density(rmass[i], ngrain[i], dmean[i], dvar[i], domain->dimension);
     const sdph::SolidsState s =
         sdph::evaluate_solids_state(m, closures, rho[i], theta[i], dmean[i]);
 

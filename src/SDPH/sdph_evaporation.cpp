@@ -347,6 +347,38 @@ namespace {
 
 }    // namespace
 
+std::string check_wet_particle(const WetParticle &p, double liquid_density, int dimension)
+{
+  std::ostringstream text;
+  if (!(p.volatile_fraction0 >= 0.0 && p.volatile_fraction0 <= 1.0)) {
+    text << "volatile fraction fvol0 " << p.volatile_fraction0 << " must be in [0,1]";
+    return text.str();
+  }
+  if (!(p.grain_mass0 > 0.0) || !std::isfinite(p.grain_mass0)) {
+    text << "a wet group (fvol0 " << p.volatile_fraction0 << ") needs mgrain0 > 0 (got "
+         << p.grain_mass0 << ")";
+    return text.str();
+  }
+  const double core = (1.0 - p.volatile_fraction0) * p.grain_mass0;
+  const double per_grain = p.mass / p.grains;
+  if (per_grain < core - 1e-9 * p.grain_mass0 || per_grain > p.grain_mass0 * (1.0 + 1e-9)) {
+    text << "mass / ngrain " << per_grain << " is outside [core, mgrain0] = [" << core << ", "
+         << p.grain_mass0 << "]";
+    return text.str();
+  }
+  const WetGrain grain =
+      wet_grain_of_particle(p.mass, p.grains, p.grain_mass0, p.volatile_fraction0, p.core_density);
+  const double expected = wet_grain_volume(grain, liquid_density);
+  const double volume = mean_grain_volume(p.dmean, p.dvar, dimension);
+  if (!(std::fabs(volume - expected) <= 1e-6 * expected)) {
+    text << "grain volume " << volume << " of dmean " << p.dmean << " and dvar " << p.dvar
+         << " is not that of its core and liquid, " << expected
+         << " (set the group with set_sdph mass/wet rho_s rho_l, rho_s the core density)";
+    return text.str();
+  }
+  return "";
+}
+
 ParticleEvaporationStep evaporate_particle(const LiquidProperties &liquid, const WetParticle &p,
                                            const GasAtParticle &gas, int dimension, double dt)
 {

@@ -224,6 +224,12 @@ struct GasAtParticle {
   double heat_capacity = 0.0;               // c_p,g: the vapour's in the gas energy equation
   double air_molar_mass = kMolarMassDryAir;
 };
+// "" when the wet state of a particle is usable, else what is wrong (the caller names the atom):
+// f_v0 outside [0, 1], m_0 not positive, a particle mass per grain outside [core, m_0] (beyond
+// 1e-9 m_0), or a grain volume V_g(dmean, dvar) that is not the core's (1 - f_v0) m_0 / rho_core
+// plus the liquid's m_liq / rho_l within 1e-6 (the state set_sdph mass/wet makes).
+std::string check_wet_particle(const WetParticle &p, double liquid_density, int dimension);
+
 // One particle time step of evaporation (PHYSICS.md section 7 with its energy balance made
 // exact, doc/fix_fvm_gas_energy.rst "Evaporation"): below T_vap nothing; T_vap <= T < T_bp
 // Ranz-Marshall diffusion (Sh of the grain's Reynolds number rho_g d32 slip / mu_g, k_c = Sh

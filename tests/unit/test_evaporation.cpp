@@ -662,3 +662,41 @@ TEST(Evaporation, BoilingParticleDriesToItsCoreAndStops)
               840.0 / (2.257e6 + 840.0), 1e-18);
   EXPECT_NEAR(sdph::particle_grain_density(2.0, 4.0, 1e-3, 0.0, 3), 0.5 / (M_PI / 6 * 1e-9), 1e-6);
 }
+
+// The wet state check: the particle set_sdph mass/wet makes passes; each inconsistency is named.
+TEST(Evaporation, WetParticleCheckNamesTheInconsistency)
+{
+  for (int dim : {2, 3}) {
+    const sdph::WetParticle good = wet_particle(300.0, dim);
+    EXPECT_EQ(sdph::check_wet_particle(good, 998.0, dim), "");
+    auto problem = [&](auto change) {
+      sdph::WetParticle p = good;
+      change(p);
+      return sdph::check_wet_particle(p, 998.0, dim);
+    };
+    EXPECT_NE(problem([](auto &p) {
+                p.volatile_fraction0 = 1.2;
+              }).find("must be in [0,1]"),
+              std::string::npos);
+    EXPECT_NE(problem([](auto &p) {
+                p.grain_mass0 = 0.0;
+              }).find("needs mgrain0 > 0"),
+              std::string::npos);
+    EXPECT_NE(problem([](auto &p) {
+                p.mass *= 1.01;
+              }).find("outside [core, mgrain0]"),
+              std::string::npos);
+    EXPECT_NE(problem([](auto &p) {
+                p.mass *= 0.5;
+              }).find("outside [core, mgrain0]"),
+              std::string::npos);
+    EXPECT_NE(problem([](auto &p) {
+                p.dmean *= 1.001;
+              }).find("is not that of its core"),
+              std::string::npos);
+    EXPECT_NE(problem([](auto &p) {
+                p.core_density = 3000.0;
+              }).find("set_sdph mass/wet"),
+              std::string::npos);
+  }
+}
