@@ -200,7 +200,7 @@ int FixFVMGas::setmask()
 // as fix sdph does for temp; post_force adds dt/2 (Q - Q_prev) / (m c_s).
 void FixFVMGas::initial_integrate(int)
 {
-  if (evaporating()) evaporate();
+  if (have_wet_atoms && evaporating()) evaporate();
   if (!energy_eq || set.sdph_atoms) return;
   double *temp = particle_temp();
   const double *c_s_type = pair_c_s();
@@ -1019,12 +1019,14 @@ bool FixFVMGas::evaporating() const
 
 // Every wet group of the fix group must be able to evaporate: an atom_style sdph group (not a
 // DEM sphere) with a usable wet state, and a liquid from the species keyword.
-void FixFVMGas::check_wet_atoms() const
+void FixFVMGas::check_wet_atoms()
 {
   const AtomArrays a = atom_arrays();
   const VapourField vf = vapour_field();
+  int wet = 0;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(a.mask[i] & groupbit) || !(a.fvol0[i] > 0.0)) continue;
+    wet++;
     if (a.is_dem(i))
       error->one(FLERR,
                  "fix fvm/gas: atom {} is a DEM sphere with fvol0 {}: only atom_style sdph groups "
@@ -1043,7 +1045,8 @@ void FixFVMGas::check_wet_atoms() const
       error->one(FLERR, "fix fvm/gas: wet atom {} (set_sdph fvol0, mgrain0): {}", atom->tag[i],
                  problem);
   }
-  if (evaporating()) check_fix_order();
+  have_wet_atoms = exchange->max(wet) > 0;
+  if (have_wet_atoms) check_fix_order();
 }
 
 // The liquid goes at the start of a step, before fix sdph's predictor takes the temperature

@@ -164,12 +164,13 @@ class FixFVMGas : public Fix {
   VapourField vapour_field() const;
   bool evaporating() const;
   double core_density(int i, const AtomArrays &a) const;
-  void check_wet_atoms() const;
+  void check_wet_atoms();
   void check_fix_order() const;
   void evaporate();
   void release_vapour(const ParticleCoupling &pc, const AtomArrays &a, const VapourField &vf,
                       int &boiling);
-  int boiling_last_step = 0;    // this rank's boiling groups at the last evaporation
+  int boiling_last_step = 0;      // this rank's boiling groups at the last evaporation
+  bool have_wet_atoms = false;    // the fix group held wet groups at the run's setup
   double evaporation_vector(int n);
 
   // the steps of a coupling pass (couple)
