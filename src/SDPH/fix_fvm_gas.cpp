@@ -44,6 +44,7 @@
 #include "sdph_drag.h"
 #include "sdph_fvm_energy.h"
 #include "sdph_fvm_solver.h"
+#include "sdph_fvm_species.h"
 #include "sdph_grains.h"
 #include "sdph_heat.h"
 #include "sdph_interphase.h"
@@ -64,6 +65,10 @@ namespace {
 constexpr int kVectorSize = 17;            // elements 1-17
 constexpr int kEnergyVectorSize = 6;       // 18-23: energy yes (0 otherwise)
 constexpr int kUnconvergedElement = 23;    // 24: gas steps whose SIMPLEC stopped unconverged
+// 25-28: the turbulence model's (0 without it)
+constexpr int kSpeciesFirstElement = 28;    // 29-32: species (0 otherwise)
+constexpr int kSpeciesVectorSize = 4;
+constexpr double kStandardAtmosphere = 101325.0;    // Pa
 }    // namespace
 
 // one coupled particle in a coupling pass (couple)
@@ -75,6 +80,9 @@ struct FixFVMGas::ParticleCoupling {
   double vstar[3];    // velocity predicted without drag
   // gas state at the particle, for the drag and the heat exchange
   double alpha_g, slip, rho_g;
+  // species: the gas temperature and vapour mass fraction at the particle (for the vapour
+  // concentration C_g of the evaporation, PHYSICS.md section 7; 0 without species)
+  double temp_g, y_g;
   sdph::fvm::ParticleStencils st;    // its generic form (3-D) in pcs_generic
 };
 
@@ -106,14 +114,19 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = kUnconvergedElement + 1;
+  size_vector = kSpeciesFirstElement + kSpeciesVectorSize;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
   if (comm->style != 0) error->all(FLERR, "fix fvm/gas: needs comm_style brick");
-  if (set.vtk_every > 0) vtk = std::make_unique<sdph::fvm::GasVtkWriter>(set.vtk_prefix);
+  if (set.vtk_every > 0) {
+    vtk = std::make_unique<sdph::fvm::GasVtkWriter>(set.vtk_prefix);
+    if (set.species)
+      vtk->set_species_output(set.species_name, set.liquid, absolute_pressure(), air_molar_mass());
+  }
   create_grid();
   create_energy();
+  create_species();
 
   FixFVMGas::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -307,11 +320,13 @@ void FixFVMGas::follow_decomposition()
   const auto bounds = cell_bounds();
   if (bounds == grid_bounds) return;
   require_ghost_width(bounds, true);    // before the gather: the old grid stays usable
-  const std::vector<double> state =
-      sdph::fvm::gather_gas_state(*solver, energy_eq.get(), set.ideal_gas, record, world, true);
+  const std::vector<double> state = sdph::fvm::gather_gas_state(
+      *solver, energy_eq.get(), species_eq.get(), set.ideal_gas, record, world, true);
   create_grid();
+  species_eq.reset();
   energy_eq.reset();
   create_energy();
+  create_species();
   load_state(state.data());
 }
 
@@ -441,12 +456,61 @@ void FixFVMGas::create_energy()
   for (int f = 0; f < 6; f++) tbc[f].patch_temp.assign(count[f], tbc[f].temp);
   energy_eq = std::make_unique<sdph::fvm::GasEnergy>(*solver, set.cp_g, set.k_g, set.temp_g0, tbc);
   update_inlet_temperatures(true);
-  if (set.ideal_gas) {
-    energy_eq->set_ideal_density(*solver, set.p_ref, set.molar_mass);
+  if (set.ideal_gas && !set.species) {
+    set_ideal_density();
     solver->rho_old = solver->rho;
     for (int d = 0; d < 3; d++) solver->rho_face_old[d] = solver->rho_face[d];
     energy_eq->rho_prev = solver->rho;
   }
+}
+
+// The vapour transport (species, PHYSICS.md section 7): the inlets at their species/inlet Y
+// (patches without one follow their face; faces without one, species/init Y).  After
+// create_energy: with rho/g ideal the density needs T and Y.
+void FixFVMGas::create_species()
+{
+  if (!set.species) return;
+  std::array<sdph::fvm::SpeciesBc, 6> sbc;
+  std::vector<int> count(6, 0);
+  for (const auto &p : set.patches) count[p.face]++;
+  for (int f = 0; f < 6; f++) {
+    sbc[f].y = set.face_y[f] >= 0.0 ? set.face_y[f] : set.species_y0;
+    sbc[f].patch_y.assign(count[f], sbc[f].y);
+  }
+  for (const auto &[index, y] : set.species_patches) {
+    const int face = set.patches[index].face;
+    int within = 0;    // the patch's index among those of its face
+    for (int q = 0; q < index; q++) within += set.patches[q].face == face ? 1 : 0;
+    sbc[face].patch_y[within] = y;
+  }
+  species_eq = std::make_unique<sdph::fvm::GasSpecies>(*solver, set.liquid.vapour_diffusivity,
+                                                       set.species_y0, sbc);
+  if (set.ideal_gas) {
+    set_ideal_density();
+    solver->rho_old = solver->rho;
+    for (int d = 0; d < 3; d++) solver->rho_face_old[d] = solver->rho_face[d];
+    energy_eq->rho_prev = species_eq->rho_prev = solver->rho;
+  }
+}
+
+// rho/g ideal: the solver's density from T_g (and with species the mixture molar mass of Y)
+void FixFVMGas::set_ideal_density()
+{
+  if (species_eq)
+    species_eq->set_ideal_density(*solver, *energy_eq, set.p_ref, set.molar_mass,
+                                  set.liquid.molar_mass);
+  else
+    energy_eq->set_ideal_density(*solver, set.p_ref, set.molar_mass);
+}
+
+double FixFVMGas::absolute_pressure() const
+{
+  return set.ideal_gas ? set.p_ref : kStandardAtmosphere;
+}
+
+double FixFVMGas::air_molar_mass() const
+{
+  return set.ideal_gas ? set.molar_mass : sdph::kMolarMassDryAir;
 }
 
 /* ----------------------------------------------------------------------
@@ -691,7 +755,8 @@ void FixFVMGas::couple(bool allow_solve)
 
   if (allow_solve && vtk && step % set.vtk_every == 0) {
     const double time = update->atime + (step - update->atimestep) * update->dt;
-    const std::string failed = vtk->write(*solver, energy_eq.get(), step, time, world);
+    const std::string failed =
+        vtk->write(*solver, energy_eq.get(), species_eq.get(), step, time, world);
     if (!failed.empty()) error->one(FLERR, "fix fvm/gas: cannot open VTK file {}", failed);
   }
 }
@@ -737,6 +802,7 @@ void FixFVMGas::deposit_gas_fraction(std::size_t)
   if (!record.have_state) {
     solver->keep_gas_fraction_as_previous();
     if (energy_eq) energy_eq->alpha_prev = solver->alpha;
+    if (species_eq) species_eq->alpha_prev = solver->alpha;
   }
 }
 
@@ -757,6 +823,11 @@ void FixFVMGas::interpolate_gas_state(std::size_t npc, const sdph::fvm::FaceFiel
     sdph::fvm::interpolate_faces(b, pc.st, u_gas, ug);
     pc.slip = sdph::slip_speed(ug, a.v[pc.i], b.dim);
     pc.rho_g = set.ideal_gas ? sdph::fvm::interpolate_cell(b, pc.st, s.rho) : set.rho_g;
+    pc.temp_g = pc.y_g = 0.0;
+    if (species_eq) {
+      pc.temp_g = sdph::fvm::interpolate_cell(b, pc.st, energy_eq->T);
+      pc.y_g = sdph::fvm::interpolate_cell(b, pc.st, species_eq->Y);
+    }
   }
 }
 
@@ -878,8 +949,11 @@ void FixFVMGas::advance_gas()
   if (energy_eq) {
     update_inlet_temperatures(false);
     // ideal gas: the density of the current T_g (one gas step behind the energy equation)
-    if (set.ideal_gas) energy_eq->set_ideal_density(*solver, set.p_ref, set.molar_mass);
+    if (set.ideal_gas) set_ideal_density();
   }
+  // species: the vapour the particles deposited (pending, summed into the owners by the
+  // deposit) is the continuity's mass source of this step
+  if (species_eq) species_eq->mass_source(dt_gas, drag.mass);
   if (set.two_way) {    // the drag deposited, all components in one exchange
     double *fields[6];
     for (int d = 0; d < b.dim; d++) {
@@ -892,7 +966,8 @@ void FixFVMGas::advance_gas()
   record.mass_in_total += r.mass_in;
   record.mass_out_total += r.mass_out;
   record.last_imbalance =
-      ((r.mass_in - r.mass_out) - (r.inventory_after - r.inventory_before)) / r.inventory_after;
+      ((r.mass_in - r.mass_out + r.mass_source) - (r.inventory_after - r.inventory_before)) /
+      r.inventory_after;
   record.last_res_u = r.residual_u;
   record.last_res_c = r.residual_c;
   last_iterations = r.iterations;
@@ -913,6 +988,7 @@ void FixFVMGas::advance_gas()
       error->all(FLERR, "fix fvm/gas: non-finite gas temperature after the energy step at step {}",
                  step);
   }
+  if (species_eq) advance_species(dt_gas);
   gas_steps_this_run++;
   if (!r.converged) {
     record.unconverged_steps++;
@@ -1063,6 +1139,7 @@ double FixFVMGas::compute_vector(int n)
       return coupling_totals()[3];
     default:
       if (n == kUnconvergedElement) return static_cast<double>(record.unconverged_steps);
+      if (n >= kSpeciesFirstElement) return species_vector(n - kSpeciesFirstElement);
       return n >= kVectorSize ? energy_vector(n - kVectorSize) : 0.0;
   }
 }
@@ -1113,10 +1190,54 @@ double FixFVMGas::energy_vector(int n)
   }
 }
 
+// Thermo outputs of species (vector elements 29-32, doc/fix_fvm_gas_energy.rst): vapour in the
+// box [kg] (with that deposited for the next gas step), out through the outlets, in through
+// the inlets and deposited by the particles, cumulative [kg].
+double FixFVMGas::species_vector(int n)
+{
+  if (!species_eq) return 0.0;
+  switch (n) {
+    case 0: {
+      const double m = species_eq->local_vapour_mass();
+      double t = 0.0;
+      MPI_Allreduce(&m, &t, 1, MPI_DOUBLE, MPI_SUM, world);
+      return t;
+    }
+    case 1:
+      return record.vapour_out_total;
+    case 2:
+      return record.vapour_in_total;
+    case 3:
+      return record.vapour_deposited_total;
+    default:
+      return 0.0;
+  }
+}
+
+// The vapour step after the energy's, with the same face mass fluxes; the vapour deposited
+// entered the continuity as its mass source.
+void FixFVMGas::advance_species(double dt_gas)
+{
+  const Block &b = solver->block;
+  const sdph::fvm::SpeciesReport sr = species_eq->step(dt_gas);
+  record.vapour_in_total += sr.inflow;
+  record.vapour_out_total += sr.outflow;
+  record.vapour_deposited_total += sr.deposited;
+  int bad = 0;
+  for (int k = 0; k < b.n[2]; k++)
+    for (int j = 0; j < b.n[1]; j++)
+      for (int i = 0; i < b.n[0]; i++)
+        if (!std::isfinite(species_eq->Y[b.idx(i, j, k)])) bad = 1;
+  if (exchange->max(bad) > 0)
+    error->all(FLERR,
+               "fix fvm/gas: non-finite vapour mass fraction after the species step at step {}",
+               update->ntimestep);
+}
+
 void FixFVMGas::write_restart(FILE *fp)
 {
-  const std::vector<double> list =
-      sdph::fvm::gather_gas_state(*solver, energy_eq.get(), set.ideal_gas, record, world, false);
+  const std::vector<double> list = sdph::fvm::gather_gas_state(
+      *solver, energy_eq.get(), species_eq.get(), set.ideal_gas, record, world, false);
   if (comm->me == 0) {
     const int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -1131,10 +1252,11 @@ void FixFVMGas::restart(char *buf)
 
 void FixFVMGas::load_state(const double *list)
 {
-  if (!sdph::fvm::load_gas_state(*solver, energy_eq.get(), set.ideal_gas, list, comm->me, record))
+  if (!sdph::fvm::load_gas_state(*solver, energy_eq.get(), species_eq.get(), set.ideal_gas, list,
+                                 comm->me, record))
     error->all(FLERR,
-               "fix fvm/gas: restart file has a different grid (or other energy / rho/g ideal "
-               "settings)");
+               "fix fvm/gas: restart file has a different grid (or other energy / species / rho/g "
+               "ideal settings)");
 }
 
 double FixFVMGas::memory_usage()

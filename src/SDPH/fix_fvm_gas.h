@@ -48,6 +48,7 @@ FixStyle(fvm/gas,FixFVMGas);
 namespace sdph {
 namespace fvm {
   class GasEnergy;
+  class GasSpecies;
 }    // namespace fvm
 }    // namespace sdph
 
@@ -82,6 +83,14 @@ class FixFVMGas : public Fix {
   const sdph::fvm::GasSolver *gas_solver() const { return solver.get(); }
   // The gas energy equation (energy yes; nullptr otherwise).
   const sdph::fvm::GasEnergy *gas_energy() const { return energy_eq.get(); }
+  // The vapour transport (species; nullptr otherwise).
+  const sdph::fvm::GasSpecies *gas_species() const { return species_eq.get(); }
+  // The absolute pressure of the gas for the vapour's partial pressure X_v p_abs (PHYSICS.md
+  // section 7): p_ref of rho/g ideal, else one standard atmosphere.
+  double absolute_pressure() const;
+  // The molar mass of the dry gas the vapour mixes with (X_v, M_mix): that of rho/g ideal, else
+  // dry air's.
+  double air_molar_mass() const;
 
  private:
   sdph::fvm::FvmGasSettings set;
@@ -90,6 +99,7 @@ class FixFVMGas : public Fix {
   std::unique_ptr<sdph::fvm::Exchange> exchange;
   std::unique_ptr<sdph::fvm::GasSolver> solver;
   std::unique_ptr<sdph::fvm::GasEnergy> energy_eq;
+  std::unique_ptr<sdph::fvm::GasSpecies> species_eq;
   std::unique_ptr<sdph::fvm::GasVtkWriter> vtk;
   std::array<std::vector<int>, 3> grid_bounds;    // the cells of each rank the grid was made with
   sdph::fvm::GasRunRecord record;
@@ -148,10 +158,13 @@ class FixFVMGas : public Fix {
   void deposit_drag(std::size_t npc);
   void exchange_heat(std::size_t npc, bool allow_solve, const AtomArrays &a);
   void advance_gas();
+  void advance_species(double dt_gas);
   void apply_to_particles(std::size_t npc, bool allow_solve, const AtomArrays &a);
 
   void create_grid();
   void create_energy();
+  void create_species();
+  void set_ideal_density();
   // the cells of each rank along each axis, from the subdomain split (comm->xsplit, ...)
   std::array<std::vector<int>, 3> cell_bounds() const;
   void require_ghost_width(const std::array<std::vector<int>, 3> &bounds, bool rebalanced) const;
@@ -164,6 +177,7 @@ class FixFVMGas : public Fix {
   void check_particle_temperatures() const;
   void check_finite(const char *where);
   double energy_vector(int n);
+  double species_vector(int n);
 };
 
 }    // namespace LAMMPS_NS

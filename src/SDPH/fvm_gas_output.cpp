@@ -25,6 +25,7 @@
 
 #include "sdph_fvm_energy.h"
 #include "sdph_fvm_solver.h"
+#include "sdph_fvm_species.h"
 
 #include "fmt/format.h"
 
@@ -43,7 +44,7 @@ namespace fvm {
     };
 
     // The fields of the state, in the order of the list.
-    std::vector<FieldRef> state_fields(GasSolver &s, GasEnergy *e, bool ideal)
+    std::vector<FieldRef> state_fields(GasSolver &s, GasEnergy *e, GasSpecies *sp, bool ideal)
     {
       std::vector<FieldRef> r = {{&s.alpha_old, -1}, {&s.p, -1}};
       for (int d = 0; d < s.block.dim; d++) {
@@ -60,9 +61,16 @@ namespace fvm {
         r.push_back({&s.rho_old, -1});
         r.push_back({&e->rho_prev, -1});
       }
+      if (sp) {
+        r.push_back({&sp->Y, -1});
+        r.push_back({&sp->alpha_prev, -1});
+        r.push_back({&sp->pending, -1});
+        if (ideal) r.push_back({&sp->rho_prev, -1});
+      }
       return r;
     }
     constexpr int kEnergyScalars = 2;    // after the fields: heat to the solids, boundary heat
+    constexpr int kSpeciesScalars = 3;    // then: vapour in, out, deposited
     constexpr int kHeader = 15;
 
     // fn(local storage index, global slot index) over the owned slots of a field
@@ -93,13 +101,13 @@ namespace fvm {
 
   }    // namespace
 
-  std::vector<double> gather_gas_state(GasSolver &s, GasEnergy *energy, bool ideal_gas,
-                                       const GasRunRecord &record, MPI_Comm world,
+  std::vector<double> gather_gas_state(GasSolver &s, GasEnergy *energy, GasSpecies *species,
+                                       bool ideal_gas, const GasRunRecord &record, MPI_Comm world,
                                        bool on_every_rank)
   {
     const Block &b = s.block;
     const std::size_t gsize = global_slots(b);
-    const auto fields = state_fields(s, energy, ideal_gas);
+    const auto fields = state_fields(s, energy, species, ideal_gas);
     std::vector<double> mine;
     for (std::size_t q = 0; q < fields.size(); q++)
       for_each_owned_slot(b, fields[q].axis, [&](std::size_t c, std::size_t gi) {
@@ -131,10 +139,17 @@ namespace fvm {
     MPI_Allreduce(&record.heat_to_solids, &heat_total, 1, MPI_DOUBLE, MPI_SUM, world);
     std::vector<double> list;
     if (!here) return list;
-    list.assign(kHeader + fields.size() * gsize + (energy ? kEnergyScalars : 0), 0.0);
+    const std::size_t scalars = kHeader + fields.size() * gsize;
+    list.assign(scalars + (energy ? kEnergyScalars : 0) + (species ? kSpeciesScalars : 0), 0.0);
     if (energy) {
-      list[kHeader + fields.size() * gsize] = heat_total;
-      list[kHeader + fields.size() * gsize + 1] = record.heat_boundary;
+      list[scalars] = heat_total;
+      list[scalars + 1] = record.heat_boundary;
+    }
+    if (species) {
+      const std::size_t v = scalars + (energy ? kEnergyScalars : 0);
+      list[v] = record.vapour_in_total;
+      list[v + 1] = record.vapour_out_total;
+      list[v + 2] = record.vapour_deposited_total;
     }
     list[0] = b.nglobal[0];
     list[1] = b.nglobal[1];
@@ -156,11 +171,11 @@ namespace fvm {
     return list;
   }
 
-  bool load_gas_state(GasSolver &s, GasEnergy *energy, bool ideal_gas, const double *list, int me,
-                      GasRunRecord &record)
+  bool load_gas_state(GasSolver &s, GasEnergy *energy, GasSpecies *species, bool ideal_gas,
+                      const double *list, int me, GasRunRecord &record)
   {
     const Block &b = s.block;
-    const auto fields = state_fields(s, energy, ideal_gas);
+    const auto fields = state_fields(s, energy, species, ideal_gas);
     if (static_cast<int>(list[0]) != b.nglobal[0] || static_cast<int>(list[1]) != b.nglobal[1] ||
         static_cast<int>(list[2]) != b.nglobal[2] || static_cast<int>(list[3]) != b.dim ||
         static_cast<std::size_t>(list[8]) != fields.size())
@@ -186,6 +201,14 @@ namespace fvm {
       record.heat_boundary = list[kHeader + fields.size() * gsize + 1];
       for (auto *f : {&energy->T, &energy->alpha_prev}) ex.fill_halo(b, f->data());
     }
+    if (species) {
+      const std::size_t v = kHeader + fields.size() * gsize + (energy ? kEnergyScalars : 0);
+      record.vapour_in_total = list[v];
+      record.vapour_out_total = list[v + 1];
+      record.vapour_deposited_total = list[v + 2];
+      for (auto *f : {&species->Y, &species->alpha_prev, &species->rho_prev})
+        ex.fill_halo(b, f->data());
+    }
     s.alpha = s.alpha_old;
     for (int d = 0; d < b.dim; d++) s.alpha_face[d] = s.alpha_face_old[d];
     if (energy && ideal_gas) {
@@ -203,20 +226,30 @@ namespace fvm {
 
   /* ---------------------------------------------------------------------- */
 
-  std::string GasVtkWriter::write(const GasSolver &s, const GasEnergy *energy, std::int64_t step,
-                                  double time, MPI_Comm world)
+  void GasVtkWriter::set_species_output(const std::string &name, const LiquidProperties &liquid,
+                                        double absolute_pressure, double air_molar_mass)
+  {
+    species_name_ = name;
+    liquid_ = liquid;
+    absolute_pressure_ = absolute_pressure;
+    air_molar_mass_ = air_molar_mass;
+  }
+
+  std::string GasVtkWriter::write(const GasSolver &s, const GasEnergy *energy,
+                                  const GasSpecies *species, std::int64_t step, double time,
+                                  MPI_Comm world)
   {
     const Block &b = s.block;
     int me = 0, nprocs = 1;
     MPI_Comm_rank(world, &me);
     MPI_Comm_size(world, &nprocs);
     int ext[6] = {b.lo[0], b.lo[0] + b.n[0], b.lo[1], b.lo[1] + b.n[1], b.lo[2], b.lo[2] + b.n[2]};
-    const std::string failed = write_piece(s, energy, step, me, ext);
+    const std::string failed = write_piece(s, energy, species, step, me, ext);
     if (!failed.empty()) return failed;
     std::vector<int> all(6 * nprocs);
     MPI_Gather(ext, 6, MPI_INT, all.data(), 6, MPI_INT, 0, world);
     if (me != 0) return {};
-    const std::string assembly_failed = write_assembly(s, energy, step, nprocs, all);
+    const std::string assembly_failed = write_assembly(s, energy, species, step, nprocs, all);
     if (!assembly_failed.empty()) return assembly_failed;
     series_.emplace_back(time, base_name(fmt::format("{}_{}.pvti", prefix_, step)));
     const std::string pvd = prefix_ + ".pvd";
@@ -233,7 +266,8 @@ namespace fvm {
   }
 
   std::string GasVtkWriter::write_piece(const GasSolver &s, const GasEnergy *energy,
-                                        std::int64_t step, int rank, const int ext[6]) const
+                                        const GasSpecies *species, std::int64_t step, int rank,
+                                        const int ext[6]) const
   {
     const Block &b = s.block;
     const std::string name = fmt::format("{}_{}_{}.vti", prefix_, step, rank);
@@ -257,6 +291,18 @@ namespace fvm {
     scalar("alpha_g", s.alpha);
     scalar("pressure", s.p);
     if (energy) scalar("temperature", energy->T);
+    if (species && energy) {
+      scalar(("Y_" + species_name_).c_str(), species->Y);
+      std::vector<double> rh(b.size, 0.0);
+      for (int k = 0; k < b.n[2]; k++)
+        for (int j = 0; j < b.n[1]; j++)
+          for (int i = 0; i < b.n[0]; i++) {
+            const std::size_t c = b.idx(i, j, k);
+            rh[c] = relative_humidity(liquid_, species->Y[c], energy->T[c], absolute_pressure_,
+                                      air_molar_mass_);
+          }
+      scalar(("RH_" + species_name_).c_str(), rh);
+    }
     fmt::print(fp,
                "<DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" "
                "format=\"ascii\">\n");
@@ -274,11 +320,17 @@ namespace fvm {
   }
 
   std::string GasVtkWriter::write_assembly(const GasSolver &s, const GasEnergy *energy,
-                                           std::int64_t step, int nprocs,
+                                           const GasSpecies *species, std::int64_t step, int nprocs,
                                            const std::vector<int> &all)
   {
     const Block &b = s.block;
     const std::string pvti = fmt::format("{}_{}.pvti", prefix_, step);
+    std::string scalar_arrays;    // the cell scalars after alpha_g and pressure
+    if (energy) scalar_arrays += "<PDataArray type=\"Float64\" Name=\"temperature\"/>\n";
+    if (species && energy)
+      scalar_arrays += fmt::format("<PDataArray type=\"Float64\" Name=\"Y_{}\"/>\n<PDataArray "
+                                   "type=\"Float64\" Name=\"RH_{}\"/>\n",
+                                   species_name_, species_name_);
     FILE *fp = fopen(pvti.c_str(), "w");
     if (!fp) return pvti;
     const double h2 = b.dim == 3 ? b.h[2] : 1.0;
@@ -291,8 +343,7 @@ namespace fvm {
                "<PDataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\"/>\n"
                "</PCellData>\n",
                b.nglobal[0], b.nglobal[1], b.nglobal[2], b.origin[0], b.origin[1], b.origin[2],
-               b.h[0], b.h[1], h2,
-               energy ? "<PDataArray type=\"Float64\" Name=\"temperature\"/>\n" : "");
+               b.h[0], b.h[1], h2, scalar_arrays);
     for (int r = 0; r < nprocs; r++)
       fmt::print(fp, "<Piece Extent=\"{} {} {} {} {} {}\" Source=\"{}\"/>\n", all[6 * r],
                  all[6 * r + 1], all[6 * r + 2], all[6 * r + 3], all[6 * r + 4], all[6 * r + 5],

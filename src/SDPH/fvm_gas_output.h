@@ -25,6 +25,8 @@
 #ifndef LMP_FVM_GAS_OUTPUT_H
 #define LMP_FVM_GAS_OUTPUT_H
 
+#include "sdph_evaporation.h"
+
 #include <mpi.h>
 
 #include <cstdint>
@@ -38,6 +40,7 @@ namespace fvm {
   class Exchange;
   class GasEnergy;
   class GasSolver;
+  class GasSpecies;
 
   // What fix fvm/gas keeps from gas step to gas step besides the fields, saved with them.
   struct GasRunRecord {
@@ -50,20 +53,23 @@ namespace fvm {
     double heat_to_solids = 0.0;           // J given to the particles of this rank (energy yes)
     double heat_boundary = 0.0;            // J that entered the gas through the box faces (global)
     std::int64_t unconverged_steps = 0;    // gas steps whose SIMPLEC stopped unconverged
+    // species: kg of vapour in through the inlets, out through the outlets, deposited by the
+    // particles, since the start (global)
+    double vapour_in_total = 0.0, vapour_out_total = 0.0, vapour_deposited_total = 0.0;
   };
 
   // The gas state as one list: a header (grid, record), every field over global slots of
   // (N0+1) x (N1+1) x (N2+1) (cells use [0,N), faces [0,N] along their axis, as fix
-  // ttm/grid does), the energy scalars.  On rank 0 only (restart files) or on every rank (a
-  // repartition after balance).  Collective.
-  std::vector<double> gather_gas_state(GasSolver &solver, GasEnergy *energy, bool ideal_gas,
-                                       const GasRunRecord &record, MPI_Comm world,
+  // ttm/grid does), the energy scalars, the species scalars.  On rank 0 only (restart files)
+  // or on every rank (a repartition after balance).  Collective.
+  std::vector<double> gather_gas_state(GasSolver &solver, GasEnergy *energy, GasSpecies *species,
+                                       bool ideal_gas, const GasRunRecord &record, MPI_Comm world,
                                        bool on_every_rank);
   // Each rank takes its own block of such a list (the fields' ghosts refilled).  Returns
-  // false, changing nothing, when the list is of another grid or other energy / ideal-gas
-  // settings.
-  bool load_gas_state(GasSolver &solver, GasEnergy *energy, bool ideal_gas, const double *list,
-                      int me, GasRunRecord &record);
+  // false, changing nothing, when the list is of another grid or other energy / species /
+  // ideal-gas settings.
+  bool load_gas_state(GasSolver &solver, GasEnergy *energy, GasSpecies *species, bool ideal_gas,
+                      const double *list, int me, GasRunRecord &record);
 
   // VTK output: every rank writes its owned cells as one .vti piece; rank 0 writes the .pvti
   // that assembles them and the .pvd time series.  Returns the name of a file that could not
@@ -71,17 +77,26 @@ namespace fvm {
   class GasVtkWriter {
    public:
     explicit GasVtkWriter(std::string prefix) : prefix_(std::move(prefix)) {}
-    std::string write(const GasSolver &solver, const GasEnergy *energy, std::int64_t step,
-                      double time, MPI_Comm world);
+    // species: the cell fields Y_<name> (vapour mass fraction) and RH_<name> (relative
+    // humidity X_v p_abs / p_sat(T_g)) are written too, with these properties
+    void set_species_output(const std::string &name, const LiquidProperties &liquid,
+                            double absolute_pressure, double air_molar_mass);
+    std::string write(const GasSolver &solver, const GasEnergy *energy, const GasSpecies *species,
+                      std::int64_t step, double time, MPI_Comm world);
     const std::string &prefix() const { return prefix_; }
 
    private:
     std::string prefix_;
     std::vector<std::pair<double, std::string>> series_;
-    std::string write_piece(const GasSolver &solver, const GasEnergy *energy, std::int64_t step,
-                            int rank, const int extent[6]) const;
-    std::string write_assembly(const GasSolver &solver, const GasEnergy *energy, std::int64_t step,
-                               int nprocs, const std::vector<int> &extents);
+    std::string species_name_;
+    LiquidProperties liquid_;
+    double absolute_pressure_ = 0.0, air_molar_mass_ = 0.0;
+    std::string write_piece(const GasSolver &solver, const GasEnergy *energy,
+                            const GasSpecies *species, std::int64_t step, int rank,
+                            const int extent[6]) const;
+    std::string write_assembly(const GasSolver &solver, const GasEnergy *energy,
+                               const GasSpecies *species, std::int64_t step, int nprocs,
+                               const std::vector<int> &extents);
   };
 
   // Plane average of a cell field at a height along the vertical axis (y in 2-D, z in 3-D),

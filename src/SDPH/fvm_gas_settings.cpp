@@ -25,6 +25,7 @@
 
 #include "atom.h"
 #include "atom_vec_sdph.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "group.h"
@@ -34,6 +35,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 
 using namespace LAMMPS_NS;
 
@@ -118,10 +120,15 @@ namespace fvm {
       bool closure_keyword(const std::string &kw);
       bool energy_keyword(const std::string &kw);
       bool thermal_keyword(const std::string &kw);
+      bool species_keyword(const std::string &kw);
+      double mass_fraction(int k, const std::string &kw) const;
       void check_grid();
       void check_patches() const;
       void check_dp() const;
       void check_energy() const;
+      void check_species() const;
+      std::string first_species_keyword_;
+      std::vector<int> species_patch_faces_;    // the FACE of each species/inlet FACE patch
     };
 
     int Parser::face_index(const char *name) const
@@ -410,6 +417,55 @@ namespace fvm {
       return true;
     }
 
+    double Parser::mass_fraction(int k, const std::string &kw) const
+    {
+      const double y = number(k);
+      if (!(y >= 0.0 && y <= 1.0))
+        error_->all(FLERR, kCommand + ": {}: the vapour mass fraction {} must be in [0,1]", kw,
+                    value(k));
+      return y;
+    }
+
+    // species NAME FILE LIQUID, species/init Y, species/inlet FACE Y | FACE patch P Y
+    bool Parser::species_keyword(const std::string &kw)
+    {
+      if (kw == "species") {
+        need(3, kw);
+        s_.species = true;
+        s_.species_name = value(1);
+        s_.liquid_file = value(2);
+        s_.liquid = read_liquid_properties(lmp_, s_.liquid_file, value(3),
+                                           kCommand + ": species " + s_.species_name);
+        iarg_ += 4;
+        return true;
+      }
+      if (kw != "species/init" && kw != "species/inlet") return false;
+      if (first_species_keyword_.empty()) first_species_keyword_ = kw;
+      if (kw == "species/init") {
+        need(1, kw);
+        s_.species_y0 = mass_fraction(1, kw);
+        iarg_ += 2;
+        return true;
+      }
+      need(2, kw);
+      int f = -1;
+      for (int q = 0; q < 2 * dim_; q++)
+        if (strcmp(value(1), kFaceNames[q]) == 0) f = q;
+      if (f < 0) error_->all(FLERR, kCommand + ": species/inlet: unknown face {}", value(1));
+      if (strcmp(value(2), "patch") == 0) {
+        need(4, kw);
+        const int index = integer(3);
+        if (index < 1) error_->all(FLERR, kCommand + ": species/inlet: patch index must be >= 1");
+        s_.species_patches.emplace_back(index - 1, mass_fraction(4, kw));
+        species_patch_faces_.push_back(f);
+        iarg_ += 5;
+      } else {
+        s_.face_y[f] = mass_fraction(2, kw);
+        iarg_ += 3;
+      }
+      return true;
+    }
+
     // the grid must cover the box exactly
     void Parser::check_grid()
     {
@@ -504,6 +560,45 @@ namespace fvm {
                       s_.patches.size());
     }
 
+    // species needs energy yes and an outlet; species/inlet names inlet faces and their patches
+    void Parser::check_species() const
+    {
+      if (!s_.species) {
+        if (!first_species_keyword_.empty())
+          error_->all(FLERR, kCommand + ": keyword {} needs the keyword species",
+                      first_species_keyword_);
+        return;
+      }
+      if (!s_.energy)
+        error_->all(FLERR,
+                    kCommand +
+                        ": species {} needs energy yes (the vapour's saturation and the gas "
+                        "density need the gas temperature)",
+                    s_.species_name);
+      bool outlet = false;
+      for (const auto &face : s_.faces) outlet = outlet || face.type == Bc::outlet;
+      if (!outlet)
+        error_->all(FLERR,
+                    kCommand +
+                        ": species {} needs an outlet (the vapour released into the gas adds "
+                        "gas mass at the constant pressure; a closed box cannot take it)",
+                    s_.species_name);
+      for (int f = 0; f < 6; f++)
+        if (s_.face_y[f] >= 0.0 && s_.faces[f].type != Bc::inlet)
+          error_->all(FLERR, kCommand + ": species/inlet {}: the face is not an inlet",
+                      kFaceNames[f]);
+      for (std::size_t k = 0; k < s_.species_patches.size(); k++) {
+        const int index = s_.species_patches[k].first;
+        if (index >= static_cast<int>(s_.patches.size()))
+          error_->all(FLERR, kCommand + ": species/inlet {} patch {}: there are only {} patches",
+                      kFaceNames[species_patch_faces_[k]], index + 1, s_.patches.size());
+        if (s_.patches[index].face != species_patch_faces_[k])
+          error_->all(FLERR, kCommand + ": species/inlet {} patch {}: patch {} lies on {}",
+                      kFaceNames[species_patch_faces_[k]], index + 1, index + 1,
+                      kFaceNames[s_.patches[index].face]);
+      }
+    }
+
     FvmGasSettings Parser::run()
     {
       Domain *domain = lmp_->domain;
@@ -525,13 +620,14 @@ namespace fvm {
           if (kw == old_name)
             error_->all(FLERR, kCommand + ": keyword {} is now spelled {}", old_name, new_name);
         if (!grid_keyword(kw) && !solver_keyword(kw) && !boundary_keyword(kw) &&
-            !closure_keyword(kw) && !energy_keyword(kw))
+            !closure_keyword(kw) && !energy_keyword(kw) && !species_keyword(kw))
           error_->all(FLERR, kCommand + ": unknown keyword {}", kw);
       }
       check_grid();
       check_patches();
       check_dp();
       check_energy();
+      check_species();
       return s_;
     }
 
@@ -540,6 +636,41 @@ namespace fvm {
   FvmGasSettings parse_fvm_gas_settings(LAMMPS *lmp, int narg, char **arg)
   {
     return Parser(lmp, narg, arg).run();
+  }
+
+  sdph::LiquidProperties read_liquid_properties(LAMMPS *lmp, const std::string &file,
+                                                const std::string &name, const std::string &where)
+  {
+    // rank 0 reads the lines; the text goes to every rank, which all parse it (and stop
+    // together on an error)
+    std::string text;
+    int found = 0;
+    if (lmp->comm->me == 0) {
+      const std::string path = utils::get_potential_file_path(file);
+      std::ifstream in(path);
+      if (!path.empty() && in) {
+        found = 1;
+        std::string line;
+        while (std::getline(in, line)) text += line + "\n";
+      }
+    }
+    MPI_Bcast(&found, 1, MPI_INT, 0, lmp->world);
+    if (!found) lmp->error->all(FLERR, "{}: cannot open liquids file {}", where, file);
+    int length = static_cast<int>(text.size());
+    MPI_Bcast(&length, 1, MPI_INT, 0, lmp->world);
+    text.resize(length);
+    MPI_Bcast(text.data(), length, MPI_CHAR, 0, lmp->world);
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start < text.size()) {
+      const std::size_t end = text.find('\n', start);
+      lines.push_back(text.substr(start, end - start));
+      start = end + 1;
+    }
+    sdph::LiquidProperties liquid;
+    const std::string problem = sdph::parse_liquid_properties(lines, name, liquid);
+    if (!problem.empty()) lmp->error->all(FLERR, "{}: file {}: {}", where, file, problem);
+    return liquid;
   }
 
 }    // namespace fvm

@@ -26,6 +26,7 @@
 #define LMP_FVM_GAS_SETTINGS_H
 
 #include "sdph_drag.h"
+#include "sdph_evaporation.h"
 #include "sdph_fvm_grid.h"
 #include "sdph_heat.h"
 
@@ -111,11 +112,28 @@ namespace fvm {
     int heat_groupbit = 0;     // heat/group (0: every particle of the fix group)
     bool ideal_gas = false;    // rho/g ideal p_ref M
     double p_ref = 0.0, molar_mass = 0.0;
+
+    // vapour transport (species NAME FILE LIQUID, doc/fix_fvm_gas_energy.rst "Species")
+    bool species = false;
+    std::string species_name;    // the vapour's name in the output (e.g. H2O)
+    std::string liquid_file;     // the liquids file it was read from
+    // the liquid (rho_l, h_fg, Antoine, T_vap, T_bp) and its vapour (D_v, M_v, c_p,v)
+    sdph::LiquidProperties liquid;
+    double species_y0 = 0.0;    // species/init: initial vapour mass fraction
+    // species/inlet FACE Y: the inlet's vapour mass fraction (-1: unset, species/init Y)
+    double face_y[6] = {-1.0, -1.0, -1.0, -1.0, -1.0, -1.0};
+    std::vector<std::pair<int, double>> species_patches;    // (patch index from 0, Y)
   };
 
   // Parse the keywords of `fix ID group fvm/gas ...` (arg[3..narg)) and check them against
   // the box; errors through LAMMPS's error->all, naming command and keyword.
   FvmGasSettings parse_fvm_gas_settings(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg);
+
+  // The liquid `name` of a liquids file (potentials/sdph_liquids.sdph, found like a potential
+  // file), read on rank 0 and broadcast, parsed and validated by sdph::parse_liquid_properties;
+  // an error stops every rank with "ERROR: <where>: ..." (collective).
+  sdph::LiquidProperties read_liquid_properties(LAMMPS_NS::LAMMPS *lmp, const std::string &file,
+                                                const std::string &name, const std::string &where);
 
 }    // namespace fvm
 }    // namespace sdph

@@ -1002,6 +1002,10 @@ namespace fvm {
           double m = variable_density ? V * (alpha[c] * rho[c] - alpha_old[c] * rho_old[c]) / dt
                                       : gas.rho * V * (alpha[c] - alpha_old[c]) / dt;
           ref += std::fabs(m);
+          if (!drag_->mass.empty()) {    // the particles' mass source S_g (T1-1)
+            m -= drag_->mass[c];
+            ref += std::fabs(drag_->mass[c]);
+          }
           double diag = 0.0;
           for (int e = 0; e < b.dim; e++) {
             const int se = b.stride[e];
@@ -1127,13 +1131,16 @@ namespace fvm {
         break;
       }
     }
-    double flows[3];    // in, out, inventory: one reduction
+    double flows[4] = {0.0, 0.0, local_gas_mass(), 0.0};    // in, out, inventory, source
     local_boundary_flow(flows);
-    flows[2] = local_gas_mass();
-    ex.sum(flows, 3);
+    if (!drag.mass.empty())
+      for (std::size_t c = 0; c < b.size; c++)
+        if (owned_cells[c]) flows[3] += drag.mass[c];
+    ex.sum(flows, 4);
     rep.mass_in = flows[0] * dt;
     rep.mass_out = flows[1] * dt;
     rep.inventory_after = flows[2];
+    rep.mass_source = flows[3] * dt;
     alpha_old = alpha;
     for (int d = 0; d < b.dim; d++) alpha_face_old[d] = alpha_face[d];
     if (variable_density) {

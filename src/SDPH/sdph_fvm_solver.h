@@ -56,6 +56,7 @@ namespace fvm {
     double residual_c = 0.0;        // continuity residual (before the last correction)
     bool converged = false;
     double mass_in = 0.0, mass_out = 0.0;                    // kg through the boundary in this step
+    double mass_source = 0.0;    // kg released into the gas by the particles in this step
     double inventory_before = 0.0, inventory_after = 0.0;    // kg of gas in the grid
   };
 
@@ -63,16 +64,20 @@ namespace fvm {
   // drag on the faces of each axis as an implicit coefficient k [kg/s] and an explicit
   // source s [N], the drag force beta V (v_s - v_g) on the gas split as s - k v_g.  The
   // deposit reaches the ghost layers: the caller sums them into their owners (add_halo)
-  // before the step.
+  // before the step.  `mass` is the gas mass the particles release (evaporation, PHYSICS.md
+  // section 7) [kg/s per cell, owned cells], the source S_g of the continuity (T1-1); empty:
+  // none.
   struct DragSources {
     std::array<std::vector<double>, 3> k, s;
-    // zero, sized to the block's storage
+    std::vector<double> mass;
+    // zero, sized to the block's storage (no mass source)
     void clear(const Block &b)
     {
       for (int d = 0; d < 3; d++) {
         k[d].assign(b.size, 0.0);
         s[d].assign(b.size, 0.0);
       }
+      mass.clear();
     }
   };
 
