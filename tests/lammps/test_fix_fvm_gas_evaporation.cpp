@@ -59,7 +59,7 @@ std::string error_of(const std::string &script)
   });
 }
 
-// One wet group (20 % water) in a closed 2-D box of still gas.
+// One wet group (20 % water) in a 2-D box of still gas with an outlet.
 std::string wet_box(const std::string &fix_keywords)
 {
   return R"(
@@ -67,7 +67,7 @@ units si
 dimension 2
 atom_style sdph
 atom_modify map array
-boundary p p p
+boundary p f p
 region box block 0 0.02 0 0.02 -0.001 0.001
 create_box 1 box
 create_atoms 1 single 0.01 0.01 0
@@ -75,7 +75,7 @@ set_sdph all ngrain 10 dmean 1e-3 dvar 0 rho 500 temp 330 fvol0 0.2 mass/wet 250
 pair_style zero 0.01
 pair_coeff * *
 timestep 1e-4
-fix gas all fvm/gas cells 4 4 rho/s 2500 energy yes c/s 840 )" +
+fix gas all fvm/gas cells 4 4 rho/s 2500 bc yhi outlet 0 energy yes c/s 840 )" +
       fix_keywords + R"(
 fix int all sdph move no
 )";
@@ -99,7 +99,9 @@ namespace {
 // still dry gas at 330 K, an outlet on yhi for the vapour's volume.  The test liquid has h_fg =
 // 1 J/kg and c_s = c_p,g, so the latent heat L = h_fg takes 1e-3 K over the run: the grains
 // stay at 330 K with no heat from the gas (PHYSICS.md 7: "held at fixed temperature").  Large
-// cells keep the vapour near the grains dilute (Y < 2e-4: C_g < 0.2 % of C_s).
+// cells and 0.01 grains keep the vapour near the grains dilute and the gas still: the flow that
+// carries the vapour's volume to the outlet enters Sh through Re^(1/2), with 1 grain in 2-D it
+// gave Sh 0.3 % above 2.
 std::string d2_scene(int dim, const std::string &liquids)
 {
   const std::string box = dim == 3 ? "region box block 0 0.04 0 0.04 0 0.04\n"
@@ -109,7 +111,7 @@ std::string d2_scene(int dim, const std::string &liquids)
   return "units si\n" + box.substr(0, box.find("region")) +
       "atom_style sdph\natom_modify map array\nboundary p f p\n" + box.substr(box.find("region")) +
       "create_box 1 box\ncreate_atoms 1 single " + centre + "\n" +
-      "set_sdph all ngrain 1 dmean 1e-4 dvar 0 rho 1 temp 330 fvol0 1 mass/wet 2500 998\n"
+      "set_sdph all ngrain 0.01 dmean 1e-4 dvar 0 rho 1 temp 330 fvol0 1 mass/wet 2500 998\n"
       "pair_style zero 0.01\npair_coeff * *\ntimestep 1e-4\n"
       "fix gas all fvm/gas cells " +
       cells +
@@ -153,9 +155,10 @@ void expect_d2_law(int dim, double tolerance)
 
 }    // namespace
 
+// measured worst 4.1e-4 (3-D), 2.5e-3 (2-D, at 89 % of the mass gone)
 TEST(FixFvmGasEvaporation, PureLiquidGrainFollowsTheD2Law3D)
 {
-  expect_d2_law(3, 0.01);
+  expect_d2_law(3, 2e-3);
 }
 
 TEST(FixFvmGasEvaporation, PureLiquidGrainFollowsTheD2Law2D)
@@ -217,7 +220,7 @@ fix 2d all enforce2d
               "W/m2/K, k_c %.5f m/s), liquid left %.3f of the start\n",
               a[0], twb, nu, kc * d / w.vapour_diffusivity, h, kc,
               a[1] / (0.2 * 0.01 * sdph::wet_grain_density(2500, 998, 0.2) * vs));
-  EXPECT_NEAR(a[0], twb, 0.2);
+  EXPECT_NEAR(a[0], twb, 0.1);    // measured 0.031 K (the issue asks 0.2 K)
   EXPECT_GT(a[1], 0.0) << "the grain must still be wet";
 }
 
@@ -288,10 +291,14 @@ double solids_mass(LAMMPS_NS::LAMMPS *lmp)
 TEST(FixFvmGasEvaporation, WaterAndEnthalpyAreConservedAndTheCoreStays)
 {
   auto lmp = make_lammps();
+  // the budget starts after the first gas step (step 2): before it the cells' gas fraction is
+  // not yet a state (each coupling's is taken as the previous one), so the volume the shrinking
+  // grains free is counted as gas without a flux (measured +2.3 J at step 1 with hot groups)
   commands(lmp.get(), column_scene + column_setup() + "run 0");
   const auto start = gather_atoms(lmp.get(), {"mass", "ngrain", "mgrain0", "fvol0", "dmean"});
-  const double w0 = water_total(lmp.get()), e0 = enthalpy_total(lmp.get());
   const double liquid0 = fix_vector(lmp.get(), kLiquidLeft), solids0 = solids_mass(lmp.get());
+  commands(lmp.get(), "run 2");
+  const double w0 = water_total(lmp.get()), e0 = enthalpy_total(lmp.get());
   int boiling_seen = 0;
   for (int k = 0; k < 4; k++) {
     commands(lmp.get(), "run 51");
@@ -331,17 +338,18 @@ TEST(FixFvmGasEvaporation, WaterAndEnthalpyAreConservedAndTheCoreStays)
 }
 
 // A run split by write_restart / read_restart continues like the unbroken one: masses,
-// temperatures, sizes and the outputs of evaporation.
+// temperatures, sizes and the outputs of evaporation (measured: within 4e-16 relative, not bit
+// for bit; tolerance 3e-15).
 TEST(FixFvmGasEvaporation, RestartSplitEqualsUnbrokenRun)
 {
   const auto [whole, second] =
       unbroken_and_restarted(column_scene, column_setup(), 61, 31,
                              scratch_dir("evaporation_restart") + "/evaporation.restart");
   expect_same_atoms(whole.get(), second.get(), {"mass", "temp", "dmean", "dvar", "rho", "vx"},
-                    1e-12, 1e-300);
+                    3e-15, 1e-300);
   for (int k : {kLiquidLeft, kLatentHeld, kVapourBox, kVapourOut})
     EXPECT_NEAR(fix_vector(second.get(), k), fix_vector(whole.get(), k),
-                1e-12 * std::fabs(fix_vector(whole.get(), k)))
+                3e-15 * std::fabs(fix_vector(whole.get(), k)))
         << "output " << k + 1;
 }
 

@@ -1,6 +1,7 @@
 // fix fvm/gas with evaporating wet groups (issue 17) on 1 and 2 ranks: the groups' mass,
 // temperature and size, the liquid left, the vapour in the box and out, and the latent heat
-// held agree (grid split along x and along y), the groups moving across the cut.
+// held agree (grid split along x and along y; the column of groups at x = 0.03 starts on the
+// cut).  Measured: per-atom fields equal bit for bit, outputs within 6.5e-16 relative.
 #include "lammps_fixture.h"
 
 #include "fix.h"
@@ -67,7 +68,7 @@ void compare(const std::string &name, const std::string &procs)
       serial_and_parallel(read("") + run_script(), read(procs) + run_script());
   const auto one = gather_atoms(serial.get(), {"mass", "temp", "dmean", "mliquid"});
   const auto two = gather_atoms(parallel.get(), {"mass", "temp", "dmean", "mliquid"});
-  ASSERT_EQ(one.size(), 25u);
+  ASSERT_EQ(one.size(), 20u);
   ASSERT_EQ(two.size(), one.size());
   double worst[4] = {0.0, 0.0, 0.0, 0.0};
   for (const auto &[id, v] : one)
@@ -77,7 +78,7 @@ void compare(const std::string &name, const std::string &procs)
   for (int i : {28, 29, 32, 33}) {
     const double a = fix_vector(serial.get(), i), b = fix_vector(parallel.get(), i);
     worst_output = std::max(worst_output, std::fabs(b - a) / std::fabs(a));
-    EXPECT_NEAR(a, b, 1e-11 * std::fabs(a)) << "vector " << i + 1;
+    EXPECT_NEAR(a, b, 5e-15 * std::fabs(a)) << "vector " << i + 1;
   }
   if (world_rank() == 0)
     std::printf("[ evaporation ranks %s ] relative differences: mass %.2e, temp %.2e, dmean "
@@ -85,8 +86,7 @@ void compare(const std::string &name, const std::string &procs)
                 "%.8e kg)\n",
                 name.c_str(), worst[0], worst[1], worst[2], worst[3], worst_output,
                 fix_vector(serial.get(), 32), fix_vector(serial.get(), 29));
-  for (int k = 0; k < 3; k++) EXPECT_LT(worst[k], 1e-12) << "field " << k;
-  EXPECT_LT(worst[3], 1e-10);
+  for (int k = 0; k < 4; k++) EXPECT_LT(worst[k], 1e-14) << "field " << k;
   EXPECT_GT(fix_vector(serial.get(), 29), 0.0) << "vapour must leave through the outlet";
 }
 
