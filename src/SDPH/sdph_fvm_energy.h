@@ -27,6 +27,7 @@
 // current alpha rho V, so a uniform temperature stays uniform as the gas expands.
 #pragma once
 
+#include "sdph_evaporation.h"
 #include "sdph_fvm_solver.h"
 
 #include <array>
@@ -45,7 +46,7 @@ namespace fvm {
     std::vector<double> patch_temp;
   };
 
-  constexpr double kGasConstant = 8.314462618;    // J/mol/K
+  constexpr double kGasConstant = kUniversalGasConstant;    // J/mol/K, one R for the package
 
   // Density of an ideal gas at pressure p [Pa], molar mass M [kg/mol], temperature T [K].
   inline double ideal_gas_density(double p, double molar_mass, double temp)
