@@ -3,7 +3,10 @@
 // compute property/atom (mliquid), restart files; data files keep their Atoms line.
 #include "lammps_fixture.h"
 
+#include "atom.h"
+#include "force.h"
 #include "lammps.h"
+#include "pair.h"
 
 #include "sdph_evaporation.h"
 #include "sdph_grains.h"
@@ -11,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 using namespace sdph_test;
 
@@ -128,4 +132,49 @@ TEST(WetGrains, BadWetStateGivesNamedErrors)
   });
   EXPECT_NE(message.find("must be in [0,1]"), std::string::npos) << message;
   EXPECT_EQ(gather_atoms(lmp.get(), {"fvol0"}).at(1)[0], 0.3);
+}
+
+// pair sdph/ktgf takes a wet group's grain density m / (n V_g) for rho_s (alpha_s = rho /
+// rho_s): a bed of wet groups on a core of 2500 kg/m3 has the solids pressure and time-step
+// limit of the same bed of dry groups whose type has the wet grains' density (1921.6 kg/m3).
+TEST(WetGrains, PairUsesTheGrainDensityOfWetGroups)
+{
+  const double rho_wet = sdph::wet_grain_density(2500.0, 998.0, 0.2);
+  auto exact = [](double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", value);
+    return std::string(text);
+  };
+  auto bed = [&](const std::string &wet_state, double type_rho_s) {
+    auto lmp = make_lammps();
+    commands(lmp.get(),
+             "units si\ndimension 2\natom_style sdph\natom_modify map array\n"
+             "boundary p p p\nlattice sq 0.0057\nregion box block 0 6 0 6 -0.5 0.5\n"
+             "create_box 1 box\ncreate_atoms 1 box\n"
+             "variable th atom 1e-3*(1+0.3*sin(id))\n"
+             "set_sdph all ngrain 3000 dmean 1e-4 dvar 1e-10 theta v_th temp 300 " +
+                 wet_state + " rho " + exact(0.55 * rho_wet) +
+                 "\npair_style sdph/ktgf 0.00684\npair_coeff * * " + exact(type_rho_s) +
+                 " 0.9 30 0.63 840 50.0\ntimestep 1e-6\nfix int all sdph\nrun 0\n");
+    return lmp;
+  };
+  auto wet = bed("fvol0 0.2 mass/wet 2500 998", 2500.0);
+  auto dry = bed("mass/grains " + exact(rho_wet), rho_wet);
+  int dim = 0;
+  auto *pw = static_cast<double *>(wet->force->pair->extract("pressure", dim));
+  auto *pd = static_cast<double *>(dry->force->pair->extract("pressure", dim));
+  ASSERT_NE(pw, nullptr);
+  ASSERT_EQ(wet->atom->nlocal, 36);
+  double worst = 0.0;
+  for (int i = 0; i < wet->atom->nlocal; i++) {
+    EXPECT_GT(pd[i], 0.0);
+    worst = std::max(worst, std::fabs(pw[i] / pd[i] - 1.0));
+  }
+  const double dt_wet = *static_cast<double *>(wet->force->pair->extract("dt_limit", dim));
+  const double dt_dry = *static_cast<double *>(dry->force->pair->extract("dt_limit", dim));
+  std::printf("[ wet pair ] solids pressure worst relative difference %.2e, dt limit %.6e / "
+              "%.6e s\n",
+              worst, dt_wet, dt_dry);
+  EXPECT_LT(worst, 2e-15);    // measured 2.2e-16
+  EXPECT_NEAR(dt_wet, dt_dry, 2e-15 * dt_dry);
 }
