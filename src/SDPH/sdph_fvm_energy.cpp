@@ -1,5 +1,7 @@
 #include "sdph_fvm_energy.h"
 
+#include "sdph_fvm_cell_scalar.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -153,36 +155,15 @@ namespace fvm {
   {
     const Block &b = s.block;
     const double V = b.cell_volume();
-    double worst = 0.0;
-    std::fill(outflow.begin(), outflow.end(), 0.0);
-    for (int d = 0; d < b.dim; d++) {
-      const int sd = b.stride[d];
-      int hi[3] = {b.n[0], b.n[1], b.n[2]};
-      hi[d] = b.n[d] + 1;    // low faces of the owned cells and the high face of the last
-      for (int kk = 0; kk < hi[2]; kk++)
-        for (int j = 0; j < hi[1]; j++)
-          for (int i = 0; i < hi[0]; i++) {
-            const std::size_t f = b.idx(i, j, kk);
-            double dl, dh;
-            bool boundary;
-            const double al = std::min(alpha_prev[f - sd], s.alpha[f - sd]);
-            const double ah = std::min(alpha_prev[f], s.alpha[f]);
-            face_flux(d, i, j, kk, al, ah, dl, dh, boundary);
-            outflow[f - sd] += dl;
-            outflow[f] += dh;
-          }
-    }
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          const double cap = s.variable_density
-              ? std::min(capacity(q, 0.0), capacity(q, 1.0))
-              : s.gas.rho * cp * V * std::min(alpha_prev[q], s.alpha[q]);
-          worst = std::max(worst, dt * outflow[q] / cap);
-        }
-    worst = s.ex.max(worst);
-    return std::max(1, static_cast<int>(std::ceil(worst / 0.9)));
+    sum_face_draws(b, alpha_prev, s.alpha, outflow,
+                   [&](int d, const int ijk[3], double al, double ah, double &dl, double &dh) {
+                     bool boundary;
+                     face_flux(d, ijk[0], ijk[1], ijk[2], al, ah, dl, dh, boundary);
+                   });
+    return explicit_substep_count(b, s.ex, outflow, dt, [&](std::size_t q) {
+      return s.variable_density ? std::min(capacity(q, 0.0), capacity(q, 1.0))
+                                : s.gas.rho * cp * V * std::min(alpha_prev[q], s.alpha[q]);
+    });
   }
 
   // Sub-step m of nsub, of length h: the face fluxes at the gas fraction of its end, the
@@ -193,39 +174,20 @@ namespace fvm {
     const Block &b = s.block;
     const double w0 = static_cast<double>(m) / nsub, w1 = static_cast<double>(m + 1) / nsub;
     update_ghosts();
-    std::fill(flux_sum.begin(), flux_sum.end(), 0.0);
-    auto alpha_at = [&](std::size_t q) {
-      return alpha_prev[q] + w1 * (s.alpha[q] - alpha_prev[q]);
-    };
-    for (int d = 0; d < b.dim; d++) {
-      const int sd = b.stride[d];
-      int hi[3] = {b.n[0], b.n[1], b.n[2]};
-      hi[d] = b.n[d] + 1;
-      for (int kk = 0; kk < hi[2]; kk++)
-        for (int j = 0; j < hi[1]; j++)
-          for (int i = 0; i < hi[0]; i++) {
-            const std::size_t f = b.idx(i, j, kk);
-            const int ijk[3] = {i, j, kk};
-            double dl, dh;
-            bool boundary;
-            const double H =
-                face_flux(d, i, j, kk, alpha_at(f - sd), alpha_at(f), dl, dh, boundary);
-            // a face shared with the next rank is evaluated by both with the same data; each
-            // adds it to its own cell only
-            if (ijk[d] > 0) flux_sum[f - sd] -= H;
-            if (ijk[d] < b.n[d]) flux_sum[f] += H;
-            if (boundary) sums[0] += (ijk[d] == 0 ? H : -H) * h;
-          }
-    }
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          const double share = pending[q] / nsub;
-          if (m == 0) sums[1] += pending[q];
-          const double e = capacity(q, w0) * T[q] + h * flux_sum[q] + share;
-          T[q] = e / capacity(q, w1);
-        }
+    sum_face_fluxes(
+        b, alpha_prev, s.alpha, w1, flux_sum, [&](int d, const int ijk[3], double al, double ah) {
+          double dl, dh;
+          bool boundary;
+          const double H = face_flux(d, ijk[0], ijk[1], ijk[2], al, ah, dl, dh, boundary);
+          if (boundary) sums[0] += (ijk[d] == 0 ? H : -H) * h;
+          return H;
+        });
+    for_each_owned_cell(b, [&](std::size_t q) {
+      const double share = pending[q] / nsub;
+      if (m == 0) sums[1] += pending[q];
+      const double e = capacity(q, w0) * T[q] + h * flux_sum[q] + share;
+      T[q] = e / capacity(q, w1);
+    });
   }
 
   EnergyReport GasEnergy::step(double dt)

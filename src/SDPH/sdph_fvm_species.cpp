@@ -1,5 +1,6 @@
 #include "sdph_fvm_species.h"
 
+#include "sdph_fvm_cell_scalar.h"
 #include "sdph_fvm_energy.h"
 
 #include <algorithm>
@@ -42,30 +43,22 @@ namespace fvm {
 
   void GasSpecies::mass_source(double dt, std::vector<double> &mass) const
   {
-    const Block &b = s.block;
-    mass.assign(b.size, 0.0);
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          mass[q] = pending[q] / dt;
-        }
+    mass.assign(s.block.size, 0.0);
+    for_each_owned_cell(s.block, [&](std::size_t q) {
+      mass[q] = pending[q] / dt;
+    });
   }
 
   void GasSpecies::set_ideal_density(GasSolver &solver, const GasEnergy &energy, double p_ref,
                                      double air_molar_mass, double vapour_molar_mass) const
   {
-    const Block &b = s.block;
     auto density = [&](double y, double temp) {
       return ideal_gas_density(p_ref, mixture_molar_mass(y, vapour_molar_mass, air_molar_mass),
                                temp);
     };
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          solver.rho[q] = density(Y[q], energy.T[q]);
-        }
+    for_each_owned_cell(s.block, [&](std::size_t q) {
+      solver.rho[q] = density(Y[q], energy.T[q]);
+    });
     for (int f = 0; f < 6; f++) {
       const ThermalBc &tb = energy.bc[f];
       solver.bc[f].density = density(bc[f].y, tb.temp);
@@ -87,14 +80,11 @@ namespace fvm {
 
   double GasSpecies::local_vapour_mass() const
   {
-    const Block &b = s.block;
+    const double V = s.block.cell_volume();
     double m = 0.0;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          m += alpha_prev[q] * rho_prev[q] * b.cell_volume() * Y[q] + pending[q];
-        }
+    for_each_owned_cell(s.block, [&](std::size_t q) {
+      m += alpha_prev[q] * rho_prev[q] * V * Y[q] + pending[q];
+    });
     return m;
   }
 
@@ -151,34 +141,14 @@ namespace fvm {
   int GasSpecies::substep_count(double dt)
   {
     const Block &b = s.block;
-    std::fill(draw_sum.begin(), draw_sum.end(), 0.0);
-    for (int d = 0; d < b.dim; d++) {
-      const int sd = b.stride[d];
-      int hi[3] = {b.n[0], b.n[1], b.n[2]};
-      hi[d] = b.n[d] + 1;    // low faces of the owned cells and the high face of the last
-      for (int kk = 0; kk < hi[2]; kk++)
-        for (int j = 0; j < hi[1]; j++)
-          for (int i = 0; i < hi[0]; i++) {
-            const std::size_t f = b.idx(i, j, kk);
-            double dl, dh;
-            int kind;
-            const double al = std::min(alpha_prev[f - sd], s.alpha[f - sd]);
-            const double ah = std::min(alpha_prev[f], s.alpha[f]);
-            face_flux(d, i, j, kk, al, ah, dl, dh, kind);
-            draw_sum[f - sd] += dl;
-            draw_sum[f] += dh;
-          }
-    }
-    double worst = 0.0;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          const double m = std::min(cell_mass(q, 0.0), cell_mass(q, 1.0));
-          worst = std::max(worst, dt * draw_sum[q] / m);
-        }
-    worst = s.ex.max(worst);
-    return std::max(1, static_cast<int>(std::ceil(worst / 0.9)));
+    sum_face_draws(b, alpha_prev, s.alpha, draw_sum,
+                   [&](int d, const int ijk[3], double al, double ah, double &dl, double &dh) {
+                     int kind;
+                     face_flux(d, ijk[0], ijk[1], ijk[2], al, ah, dl, dh, kind);
+                   });
+    return explicit_substep_count(b, s.ex, draw_sum, dt, [&](std::size_t q) {
+      return std::min(cell_mass(q, 0.0), cell_mass(q, 1.0));
+    });
   }
 
   // Sub-step m of nsub, of length h: face fluxes at the gas fraction of its end, the share of
@@ -188,39 +158,21 @@ namespace fvm {
     const Block &b = s.block;
     const double w0 = static_cast<double>(m) / nsub, w1 = static_cast<double>(m + 1) / nsub;
     update_ghosts();
-    std::fill(flux_sum.begin(), flux_sum.end(), 0.0);
-    auto alpha_at = [&](std::size_t q) {
-      return alpha_prev[q] + w1 * (s.alpha[q] - alpha_prev[q]);
-    };
-    for (int d = 0; d < b.dim; d++) {
-      const int sd = b.stride[d];
-      int hi[3] = {b.n[0], b.n[1], b.n[2]};
-      hi[d] = b.n[d] + 1;
-      for (int kk = 0; kk < hi[2]; kk++)
-        for (int j = 0; j < hi[1]; j++)
-          for (int i = 0; i < hi[0]; i++) {
-            const std::size_t f = b.idx(i, j, kk);
-            const int ijk[3] = {i, j, kk};
-            double dl, dh;
-            int kind;
-            const double G = face_flux(d, i, j, kk, alpha_at(f - sd), alpha_at(f), dl, dh, kind);
-            // a face shared with the next rank is evaluated by both with the same data; each
-            // adds it to its own cell only
-            if (ijk[d] > 0) flux_sum[f - sd] -= G;
-            if (ijk[d] < b.n[d]) flux_sum[f] += G;
-            const double into_domain = (ijk[d] == 0 ? G : -G) * h;
-            if (kind == kInlet) sums[0] += into_domain;
-            if (kind == kOutlet) sums[1] -= into_domain;
-          }
-    }
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          if (m == 0) sums[2] += pending[q];
-          const double vapour = cell_mass(q, w0) * Y[q] + h * flux_sum[q] + pending[q] / nsub;
-          Y[q] = vapour / cell_mass(q, w1);
-        }
+    sum_face_fluxes(b, alpha_prev, s.alpha, w1, flux_sum,
+                    [&](int d, const int ijk[3], double al, double ah) {
+                      double dl, dh;
+                      int kind;
+                      const double G = face_flux(d, ijk[0], ijk[1], ijk[2], al, ah, dl, dh, kind);
+                      const double into_domain = (ijk[d] == 0 ? G : -G) * h;
+                      if (kind == kInlet) sums[0] += into_domain;
+                      if (kind == kOutlet) sums[1] -= into_domain;
+                      return G;
+                    });
+    for_each_owned_cell(b, [&](std::size_t q) {
+      if (m == 0) sums[2] += pending[q];
+      const double vapour = cell_mass(q, w0) * Y[q] + h * flux_sum[q] + pending[q] / nsub;
+      Y[q] = vapour / cell_mass(q, w1);
+    });
   }
 
   SpeciesReport GasSpecies::step(double dt)

@@ -54,9 +54,12 @@ double fix_vector(LAMMPS_NS::LAMMPS *lmp, int i)
   return lmp->modify->fix[lmp->modify->find_fix("gas")]->compute_vector(i);
 }
 
-// The differences are round-off: tolerances several times the largest measured over the two
-// comparisons (particle T identical; vapour totals and gas mass 3.8e-15 relative).
-void compare(const std::string &name, const std::string &procs)
+// The differences are round-off (the sums of the CG and of the totals change order with the
+// split): tolerances 5-10 times the largest measured over the three comparisons (particle T
+// 5.7e-14 K; gas and vapour totals 3.8e-15 relative with fixed cuts, 2.1e-13 with the moving
+// cut).
+void compare(const std::string &name, const std::string &procs,
+             const std::string &parallel_script = run_script())
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
   const std::string data = scene_data_file("fvm_species_ranks_" + name, build_scene);
@@ -65,7 +68,7 @@ void compare(const std::string &name, const std::string &procs)
         "read_data " + data + "\n";
   };
   const auto [serial, parallel] =
-      serial_and_parallel(read("") + run_script(), read(procs) + run_script());
+      serial_and_parallel(read("") + run_script(), read(procs) + parallel_script);
   const auto one = gather_atoms(serial.get(), {"temp"});
   const auto two = gather_atoms(parallel.get(), {"temp"});
   ASSERT_EQ(one.size(), 110u);
@@ -78,7 +81,7 @@ void compare(const std::string &name, const std::string &procs)
     const double a = fix_vector(serial.get(), i), b = fix_vector(parallel.get(), i);
     EXPECT_GT(std::fabs(a), 0.0) << "vector " << i;
     worst = std::max(worst, std::fabs(b - a) / std::fabs(a));
-    EXPECT_NEAR(a, b, 2e-14 * std::fabs(a)) << "vector " << i;
+    EXPECT_NEAR(a, b, 1e-12 * std::fabs(a)) << "vector " << i;
     checked++;
   }
   EXPECT_EQ(checked, 6);
@@ -102,6 +105,17 @@ TEST(FixFvmGasSpeciesRanks, SplitAlongXMatchesOneRank)
 TEST(FixFvmGasSpeciesRanks, SplitAlongYMatchesOneRank)
 {
   compare("y", "processors 1 2 1\n");
+}
+
+// The vapour field moves with the cut (balance before the run, fix balance during it), and
+// the run still matches one rank.
+TEST(FixFvmGasSpeciesRanks, MovingCutMatchesOneRank)
+{
+  std::string s = run_script();
+  s.replace(s.find("run 40"), 6,
+            "balance 1.0 x 0.3\nvariable w atom 1+3*(step>15)*(x>0.06)\n"
+            "fix bal all balance 10 1.0 shift x 10 1.0 weight var w\nrun 40");
+  compare("balance", "processors 2 1 1\n", s);
 }
 
 // On 2 ranks the vapour in the box changes by exactly (in - out) (round-off of the sums:
