@@ -125,6 +125,51 @@ TEST(FixFvmGasSpecies, HumidInletVapourBalance)
             1e-2 * fix_vector(lmp.get(), "gas", kVapourIn));
 }
 
+// The vapour deposited into the cells (what the evaporating particles do; here put into the
+// pending field directly) enters the gas continuity as its mass source and the vapour
+// balance: over a gas step the gas inventory changes by (in - out + deposited) (output 4,
+// measured 1.6e-16; 8.5e-16 with rho/g ideal; at constant density all the deposited mass
+// leaves, in - out + deposited = 8e-19 kg of 1e-5), and the vapour in the box by (in - out +
+// deposited) to round-off (1e-21 kg); output 32 counts the deposit.
+TEST(FixFvmGasSpecies, DepositedVapourIsContinuityMassSource)
+{
+  for (const std::string ideal : {"", "rho/g ideal 101325 0.0289647"}) {
+    auto lmp = make_lammps();
+    commands(lmp.get(), blob_scene + gas_fix_line("species/inlet ylo 0.01 " + ideal) + "run 4");
+    auto *sp = const_cast<sdph::fvm::GasSpecies *>(gas_fix(lmp.get(), "gas")->gas_species());
+    const auto &b = gas_fix(lmp.get(), "gas")->gas_solver()->block;
+    const double m0 = fix_vector(lmp.get(), "gas", kInventory);
+    const double net0 =
+        fix_vector(lmp.get(), "gas", kMassIn) - fix_vector(lmp.get(), "gas", kMassOut);
+    const double v0 = fix_vector(lmp.get(), "gas", kVapourBox);
+    const double vnet0 =
+        fix_vector(lmp.get(), "gas", kVapourIn) - fix_vector(lmp.get(), "gas", kVapourOut);
+    const double dm = 2.5e-6;    // kg per cell, in 4 cells (a strong source: 1 % of the gas)
+    for (int i = 4; i < 6; i++)
+      for (int j = 4; j < 6; j++) sp->pending[b.idx(i, j, 0)] += dm;
+    EXPECT_NEAR(fix_vector(lmp.get(), "gas", kVapourBox), v0 + 4 * dm, 1e-18)
+        << "the waiting vapour counts in the box";
+    commands(lmp.get(), "run 2");    // one gas step
+    const double m1 = fix_vector(lmp.get(), "gas", kInventory);
+    const double net =
+        fix_vector(lmp.get(), "gas", kMassIn) - fix_vector(lmp.get(), "gas", kMassOut) - net0;
+    const double v1 = fix_vector(lmp.get(), "gas", kVapourBox);
+    const double vnet =
+        fix_vector(lmp.get(), "gas", kVapourIn) - fix_vector(lmp.get(), "gas", kVapourOut) - vnet0;
+    const double imbalance = fix_vector(lmp.get(), "gas", 3);
+    std::printf("[ species mass source%s ] gas inventory change %.10e kg, in - out + deposited "
+                "%.10e, imbalance (output 4) %.2e; vapour change %.10e kg, in - out + deposited "
+                "%.10e\n",
+                ideal.empty() ? "" : " (ideal gas)", m1 - m0, net + 4 * dm, imbalance, v1 - v0,
+                vnet + 4 * dm);
+    EXPECT_DOUBLE_EQ(fix_vector(lmp.get(), "gas", kVapourDeposited), 4 * dm);
+    EXPECT_LT(std::fabs(imbalance), 1e-14);
+    EXPECT_NEAR(m1 - m0, net + 4 * dm, 1e-14 * m1);
+    EXPECT_NEAR(v1 - v0, vnet + 4 * dm, 1e-18);
+    EXPECT_GT(sp->Y[b.idx(4, 4, 0)], 0.01) << "the vapour is in its cells";
+  }
+}
+
 // species/inlet FACE patch P Y: the orifice's gas has its own Y; above it the column is more
 // humid than beside it.  species/init sets the initial Y and the inlets' default.
 TEST(FixFvmGasSpecies, InletPatchAndInitialMassFraction)

@@ -90,46 +90,59 @@ TEST(FvmSpecies, StepAdvectedThroughColumnConservesVapour)
   for (int j = 0; j < ny; j++) EXPECT_NEAR(sp.Y[s.block.idx(0, j, 0)], 0.5, 1e-9);
 }
 
-// 1-D diffusion of a step (Y = 1 on x < 0.1 m, 0 beyond) in gas at rest: Y against
-// 0.5 erfc((x - 0.1) / (2 sqrt(D t))) at t = 1 s, D = 1e-4 m2/s, 200 cells of 1 mm, the walls
-// 5 diffusion lengths away.  Measured largest error 3.5e-5 of the step (1 % asked; the
-// tolerance 1e-4 is 3 times the measured).
+// 1-D diffusion of a step (Y = 1 below 0.1 m along the axis, 0 beyond) in gas at rest: Y
+// against 0.5 erfc((x - 0.1) / (2 sqrt(D t))) at t = 1 s, D = 1e-4 m2/s, 200 cells of 1 mm,
+// the walls 5 diffusion lengths away; along x in 2-D and along z in 3-D.  Measured largest
+// error 3.5e-5 (2-D) and 6.6e-5 (3-D, smaller sub-steps: the explicit scheme's time and space
+// errors cancel less) of the step; 1 % asked, the tolerance 2e-4 is 3 times the measured.
 TEST(FvmSpecies, DiffusionOfStepMatchesErfSolution)
 {
-  Block b;
-  b.dim = 2;
-  b.nglobal[0] = b.n[0] = 200;
-  b.nglobal[1] = b.n[1] = 3;
-  b.h[0] = b.h[1] = 1e-3;
-  std::array<FaceBc, 6> bc;    // walls all round, the gas at rest
-  GasProperties gas;
-  SolverSettings set;
-  SerialExchange ex;
-  GasSolver s(b, bc, gas, set, ex);
-  const double D = 1e-4, t_end = 1.0, dt = 0.01;
-  GasSpecies sp(s, D, 0.0, {});
-  for (int j = 0; j < 3; j++)
-    for (int i = 0; i < 100; i++) sp.Y[s.block.idx(i, j, 0)] = 1.0;
-  sp.update_ghosts();
-  const double m0 = sp.local_vapour_mass();
-  int substeps = 0;
-  for (int n = 0; n < 100; n++) substeps = std::max(substeps, sp.step(dt).substeps);
-  double worst = 0.0;
-  int checked = 0;
-  for (int j = 0; j < 3; j++)
-    for (int i = 0; i < 200; i++) {
-      const double x = (i + 0.5) * 1e-3;
-      const double exact = 0.5 * std::erfc((x - 0.1) / (2.0 * std::sqrt(D * t_end)));
-      worst = std::max(worst, std::fabs(sp.Y[s.block.idx(i, j, 0)] - exact));
-      checked++;
+  for (int dim : {2, 3}) {
+    const int axis = dim == 2 ? 0 : 2;
+    Block b;
+    b.dim = dim;
+    for (int d = 0; d < dim; d++) {
+      b.nglobal[d] = b.n[d] = d == axis ? 200 : 3;
+      b.h[d] = 1e-3;
     }
-  std::printf("[ species diffusion ] largest |Y - erf solution| %.3e, sub-steps %d, vapour "
-              "change %.2e of %.4e kg\n",
-              worst, substeps, sp.local_vapour_mass() - m0, m0);
-  EXPECT_EQ(checked, 600);
-  EXPECT_LT(worst, 1e-4);
-  EXPECT_GE(substeps, 2);    // D dt / h^2 = 1: the explicit limit needs sub-steps
-  EXPECT_NEAR(sp.local_vapour_mass(), m0, 1e-14 * m0);
+    std::array<FaceBc, 6> bc;    // walls all round, the gas at rest
+    GasProperties gas;
+    SolverSettings set;
+    SerialExchange ex;
+    GasSolver s(b, bc, gas, set, ex);
+    const double D = 1e-4, t_end = 1.0, dt = 0.01;
+    GasSpecies sp(s, D, 0.0, {});
+    auto coordinate = [&](int i, int j, int k) {
+      const int ijk[3] = {i, j, k};
+      return (ijk[axis] + 0.5) * 1e-3;
+    };
+    const Block &g = s.block;
+    for (int k = 0; k < g.n[2]; k++)
+      for (int j = 0; j < g.n[1]; j++)
+        for (int i = 0; i < g.n[0]; i++)
+          if (coordinate(i, j, k) < 0.1) sp.Y[g.idx(i, j, k)] = 1.0;
+    sp.update_ghosts();
+    const double m0 = sp.local_vapour_mass();
+    int substeps = 0;
+    for (int n = 0; n < 100; n++) substeps = std::max(substeps, sp.step(dt).substeps);
+    double worst = 0.0;
+    int checked = 0;
+    for (int k = 0; k < g.n[2]; k++)
+      for (int j = 0; j < g.n[1]; j++)
+        for (int i = 0; i < g.n[0]; i++) {
+          const double x = coordinate(i, j, k);
+          const double exact = 0.5 * std::erfc((x - 0.1) / (2.0 * std::sqrt(D * t_end)));
+          worst = std::max(worst, std::fabs(sp.Y[g.idx(i, j, k)] - exact));
+          checked++;
+        }
+    std::printf("[ species diffusion %d-D ] largest |Y - erf solution| %.3e, sub-steps %d, "
+                "vapour change %.2e of %.4e kg\n",
+                dim, worst, substeps, sp.local_vapour_mass() - m0, m0);
+    EXPECT_EQ(checked, dim == 2 ? 600 : 1800);
+    EXPECT_LT(worst, 2e-4);
+    EXPECT_GE(substeps, 2);    // D dt / h^2 = 1: the explicit limit needs sub-steps
+    EXPECT_NEAR(sp.local_vapour_mass(), m0, 1e-14 * m0);
+  }
 }
 
 // The particles' vapour as the continuity's mass source (T1-1 with S_g): a column closed at
