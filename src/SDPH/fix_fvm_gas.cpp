@@ -1261,7 +1261,9 @@ void FixFVMGas::load_state(const double *list)
 
 double FixFVMGas::memory_usage()
 {
-  return static_cast<double>(solver->block.size) * sizeof(double) * 40 +
+  // the solver's fields, energy's and species' (Y, alpha_prev, rho_prev, pending and work)
+  const int fields = 40 + (species_eq ? 6 : 0);
+  return static_cast<double>(solver->block.size) * sizeof(double) * fields +
       static_cast<double>(pcs.capacity()) *
       (sizeof(ParticleCoupling) + sizeof(sdph::fvm::GenericStencils));
 }

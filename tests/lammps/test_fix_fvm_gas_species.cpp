@@ -318,6 +318,29 @@ TEST(FixFvmGasSpecies, RestartSplitRunMatchesUnbrokenRun)
   EXPECT_GT(fix_vector(whole.get(), "gas", kVapourIn), 0.0);
 }
 
+// A restart file written without species does not load into a fix with species (and the
+// other way round): the error names the settings.
+TEST(FixFvmGasSpecies, RestartWithOtherSpeciesSettingsIsRejected)
+{
+  const std::string file = scratch_dir("fvm_species_restart_mismatch") + "/plain.restart";
+  {
+    auto lmp = make_lammps();
+    commands(lmp.get(),
+             blob_scene + std::string(blob_setup) +
+                 "fix gas all fvm/gas cells 10 15 rho/s 3060 bc ylo inlet 0.3 bc yhi outlet 0 "
+                 "energy yes c/s 800\nrun 2\nwrite_restart " +
+                 file);
+  }
+  auto lmp = make_lammps();
+  const std::string message = error_message([&] {
+    commands(lmp.get(), "read_restart " + file + "\n" + gas_fix_line("") + "run 2");
+  });
+  EXPECT_NE(message.find("fix fvm/gas: restart file has a different grid (or other energy / "
+                         "species / rho/g ideal settings)"),
+            std::string::npos)
+      << message;
+}
+
 namespace {
 std::string bad_species_message(const std::string &args)
 {
