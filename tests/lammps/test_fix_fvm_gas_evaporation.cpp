@@ -389,3 +389,50 @@ TEST(FixFvmGasEvaporation, BadInputGivesNamedErrors)
   message = error_of(wet_box("temp/g 400 species H2O " + water_file() + " ethanol") + run);
   EXPECT_NE(message.find("no liquid ethanol in liquids file"), std::string::npos) << message;
 }
+
+// A fixed bed of wet and dry groups at 380-420 K with conduction between them (pair sdph/ktgf)
+// under gas at 500 K, the dry ones heating the wet ones, which boil: the temperature rates of the pair, rescaled with the mass at each evaporation, keep
+// the total enthalpy with latent heat constant to 1e-10 from the first gas step on.
+TEST(FixFvmGasEvaporation, EnthalpyIsConservedWithConductionBetweenWetGroups)
+{
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary f f p
+lattice sq 0.0057 origin 0.5 0.5 0
+region box block 0 12 0 24 -0.5 0.5
+create_box 1 box
+region bed block 0 12 0 6 -0.5 0.5
+create_atoms 1 region bed
+variable t atom 400+20*sin(3*id)
+variable f atom 0.05*(id%2)
+set_sdph all ngrain 300 dmean 1e-3 dvar 0 theta 0 temp v_t fvol0 v_f mass/wet 3060 998 rho $(0.45*3060)
+pair_style sdph/ktgf 0.00684
+pair_coeff * * 3060 0.9 30 0.63 840 50.0
+timestep 1e-4
+fix gas all fvm/gas cells 6 12 tol 1e-10 every 2 bc ylo inlet 0.05 bc yhi outlet 0 energy yes temp/g 500 temp/bc ylo 500 species H2O )" +
+               water_file() + R"( water
+fix int all sdph move no
+run 2
+)");
+  const double e0 = enthalpy_total(lmp.get()), w0 = water_total(lmp.get());
+  const double liquid0 = fix_vector(lmp.get(), kLiquidLeft);
+  int boiling = 0;
+  for (int k = 0; k < 3; k++) {
+    commands(lmp.get(), "run 51");
+    boiling = std::max(boiling, static_cast<int>(fix_vector(lmp.get(), kBoiling)));
+    EXPECT_NEAR(enthalpy_total(lmp.get()), e0, 1e-10 * e0) << "after " << 51 * (k + 1);
+    EXPECT_NEAR(water_total(lmp.get()), w0, 1e-10 * w0);
+  }
+  const double e = enthalpy_total(lmp.get());
+  std::printf("[ evaporation with conduction ] enthalpy %.10e J, drift %.3e (relative %.2e), "
+              "liquid released %.4e of %.4e kg, boiling groups %d\n",
+              e0, e - e0, (e - e0) / e0, liquid0 - fix_vector(lmp.get(), kLiquidLeft), liquid0,
+              boiling);
+  EXPECT_GT(std::fabs(liquid0 - fix_vector(lmp.get(), kLiquidLeft)), 1e-4 * liquid0);
+  EXPECT_GT(boiling, 10);
+}
