@@ -22,8 +22,8 @@
    group (atom_style sdph or DEM spheres); doc/fix_fvm_gas.rst, PHYSICS.md sections 4-8.
    The style class is glue: the keywords are parsed by fvm_gas_settings, the halo exchange
    is fvm_mpi_exchange, the output fvm_gas_output, and the physics lives in the LAMMPS-free
-   units sdph_fvm_solver, sdph_fvm_energy, sdph_fvm_coupling, sdph_interphase, sdph_drag and
-   sdph_heat.
+   units sdph_fvm_solver, sdph_fvm_energy, sdph_fvm_species, sdph_fvm_coupling,
+   sdph_interphase, sdph_drag and sdph_heat.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS

@@ -15,9 +15,11 @@
 //    source s [N] (DragSources: the drag beta V (v_s - v_g) split as s - k v_g);
 //  - density: constant (gas.rho), or a per-cell field rho set by the caller before each step
 //    (variable_density, the low-Mach ideal gas of sdph_fvm_energy.h): continuity
-//    d(alpha rho)/dt + div(alpha rho u) = 0 with the face density rho_face (mean of the two
+//    d(alpha rho)/dt + div(alpha rho u) = S_g with the face density rho_face (mean of the two
 //    cells, the inlet density on inlet faces) in every mass flux, momentum with the cell and
-//    face densities, and the time derivative of alpha rho in the pressure correction.
+//    face densities, and the time derivative of alpha rho in the pressure correction;
+//  - S_g: the gas mass the particles release (DragSources::mass, evaporation of
+//    sdph_fvm_species.h; zero without), a source of the pressure correction.
 #pragma once
 
 #include "sdph_fvm_grid.h"
