@@ -35,6 +35,7 @@
 #include "input.h"
 #include "math_const.h"
 #include "memory.h"
+#include "modify.h"
 #include "pair.h"
 #include "timer.h"
 #include "update.h"
@@ -45,6 +46,7 @@
 #include "sdph_fvm_energy.h"
 #include "sdph_fvm_kepsilon.h"
 #include "sdph_fvm_solver.h"
+#include "sdph_fvm_species.h"
 #include "sdph_grains.h"
 #include "sdph_heat.h"
 #include "sdph_interphase.h"
@@ -67,6 +69,11 @@ constexpr int kEnergyVectorSize = 6;       // 18-23: energy yes (0 otherwise)
 constexpr int kUnconvergedElement = 23;    // 24: gas steps whose SIMPLEC stopped unconverged
 constexpr int kTurbulenceElement = 24;     // 25-28: turbulence kepsilon (0 otherwise)
 constexpr int kTurbulenceVectorSize = 4;
+constexpr int kSpeciesFirstElement = 28;    // 29-32: species (0 otherwise)
+constexpr int kSpeciesVectorSize = 4;
+constexpr int kEvaporationElement = 32;    // 33-36: evaporation (species with wet groups)
+constexpr int kEvaporationVectorSize = 4;
+constexpr double kStandardAtmosphere = 101325.0;    // Pa
 }    // namespace
 
 // one coupled particle in a coupling pass (couple)
@@ -78,6 +85,9 @@ struct FixFVMGas::ParticleCoupling {
   double vstar[3];    // velocity predicted without drag
   // gas state at the particle, for the drag and the heat exchange
   double alpha_g, slip, rho_g;
+  // species: the gas temperature and vapour mass fraction at the particle (for the vapour
+  // concentration C_g of the evaporation, PHYSICS.md section 7; 0 without species)
+  double temp_g, y_g;
   sdph::fvm::ParticleStencils st;    // its generic form (3-D) in pcs_generic
 };
 
@@ -93,10 +103,14 @@ struct FixFVMGas::AtomArrays {
   const double *rho_s_type;    // per type from pair sdph/ktgf (nullptr: keyword or DEM)
   const double *c_s_type;      // energy yes: per type from the pair (nullptr: keyword)
   double *temp;                // energy yes: the particles' temperature
+  AtomVecSDPH *sdph;           // atom_style sdph (its wet state), nullptr for DEM spheres
+  const double *fvol0;         // the volatile fraction of wet groups (nullptr: DEM spheres)
   // a DEM sphere: atom_style sphere, or with atom_style hybrid sdph sphere an atom without
   // grains (dmean 0, as create_atoms and the data file leave the spheres)
   bool is_dem(int i) const { return !dmean || (radius && !(dmean[i] > 0.0)); }
   double diameter(int i) const { return is_dem(i) ? 2.0 * radius[i] : dmean[i]; }
+  // a group of wet grains (set_sdph fvol0 > 0), which fix fvm/gas dries with species
+  bool is_wet(int i) const { return fvol0 && !is_dem(i) && fvol0[i] > 0.0; }
 };
 
 /* ---------------------------------------------------------------------- */
@@ -109,15 +123,20 @@ FixFVMGas::FixFVMGas(LAMMPS *lmp, int narg, char **arg) :
   restart_peratom = 1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = kTurbulenceElement + kTurbulenceVectorSize;
+  size_vector = kEvaporationElement + kEvaporationVectorSize;
   global_freq = 1;
   extscalar = 0;
   extvector = 0;
   if (comm->style != 0) error->all(FLERR, "fix fvm/gas: needs comm_style brick");
-  if (set.vtk_every > 0) vtk = std::make_unique<sdph::fvm::GasVtkWriter>(set.vtk_prefix);
+  if (set.vtk_every > 0) {
+    vtk = std::make_unique<sdph::fvm::GasVtkWriter>(set.vtk_prefix);
+    if (set.species)
+      vtk->set_species_output(set.species_name, set.liquid, absolute_pressure(), air_molar_mass());
+  }
   create_grid();
   create_energy();
   create_turbulence();
+  create_species();
 
   FixFVMGas::grow_arrays(atom->nmax);
   atom->add_callback(Atom::GROW);
@@ -188,14 +207,16 @@ int FixFVMGas::maxsize_restart()
 
 int FixFVMGas::setmask()
 {
-  // DEM spheres with energy yes: this fix integrates their temperature d_temp
-  return POST_FORCE | (set.energy && !set.sdph_atoms ? INITIAL_INTEGRATE : 0);
+  // DEM spheres with energy yes: this fix integrates their temperature d_temp; wet groups
+  // lose their liquid at the start of a step
+  return POST_FORCE | ((set.energy && !set.sdph_atoms) || evaporating() ? INITIAL_INTEGRATE : 0);
 }
 
 // DEM spheres (energy yes): predictor of the trapezoidal rule, T* = T + dt Q_prev / (m c_s),
 // as fix sdph does for temp; post_force adds dt/2 (Q - Q_prev) / (m c_s).
 void FixFVMGas::initial_integrate(int)
 {
+  if (have_wet_atoms && evaporating()) evaporate();
   if (!energy_eq || set.sdph_atoms) return;
   double *temp = particle_temp();
   const double *c_s_type = pair_c_s();
@@ -248,14 +269,22 @@ double FixFVMGas::particle_c_s(int i, const double *c_s_type) const
 
 double FixFVMGas::particle_rho_s(int i, const AtomArrays &a) const
 {
-  const double *rho_s_type = a.rho_s_type;
   if (a.is_dem(i)) {
     const double r = atom->radius[i];
     const double v = domain->dimension == 2 ? MY_PI * r * r : 4.0 * MY_PI / 3.0 * r * r * r;
     return atom->rmass[i] / v;
   }
-  if (rho_s_type) return rho_s_type[atom->type[i]];
-  return set.rho_s;
+  // a wet group: its grains' density now (they shrink and lighten as they dry)
+  if (a.is_wet(i))
+    return sdph::particle_grain_density(a.rmass[i], a.sdph->ngrain[i], a.dmean[i], a.dvar[i],
+                                        domain->dimension);
+  return core_density(i, a);
+}
+
+// the material density of the type (of the dry core of a wet group)
+double FixFVMGas::core_density(int i, const AtomArrays &a) const
+{
+  return a.rho_s_type ? a.rho_s_type[atom->type[i]] : set.rho_s;
 }
 
 FixFVMGas::AtomArrays FixFVMGas::atom_arrays() const
@@ -269,6 +298,8 @@ FixFVMGas::AtomArrays FixFVMGas::atom_arrays() const
   a.radius = atom->radius_flag ? atom->radius : nullptr;
   if (set.sdph_atoms) {
     auto *avec = AtomVecSDPH::of(atom);
+    a.sdph = avec;
+    a.fvol0 = avec->fvol0;
     a.dmean = avec->dmean;
     a.dvar = avec->dvar;
     a.theta = avec->theta;
@@ -312,12 +343,15 @@ void FixFVMGas::follow_decomposition()
   if (bounds == grid_bounds) return;
   require_ghost_width(bounds, true);    // before the gather: the old grid stays usable
   const std::vector<double> state = sdph::fvm::gather_gas_state(
-      *solver, energy_eq.get(), set.ideal_gas, record, world, true, turbulence.get());
+      *solver, energy_eq.get(), species_eq.get(), set.ideal_gas, record, world, true,
+      turbulence.get());
   turbulence.reset();
   create_grid();
+  species_eq.reset();
   energy_eq.reset();
   create_energy();
   create_turbulence();
+  create_species();
   load_state(state.data());
 }
 
@@ -496,12 +530,61 @@ void FixFVMGas::create_energy()
   for (int f = 0; f < 6; f++) tbc[f].patch_temp.assign(count[f], tbc[f].temp);
   energy_eq = std::make_unique<sdph::fvm::GasEnergy>(*solver, set.cp_g, set.k_g, set.temp_g0, tbc);
   update_inlet_temperatures(true);
-  if (set.ideal_gas) {
-    energy_eq->set_ideal_density(*solver, set.p_ref, set.molar_mass);
+  if (set.ideal_gas && !set.species) {
+    set_ideal_density();
     solver->rho_old = solver->rho;
     for (int d = 0; d < 3; d++) solver->rho_face_old[d] = solver->rho_face[d];
     energy_eq->rho_prev = solver->rho;
   }
+}
+
+// The vapour transport (species, PHYSICS.md section 7): the inlets at their species/inlet Y
+// (patches without one follow their face; faces without one, species/init Y).  After
+// create_energy: with rho/g ideal the density needs T and Y.
+void FixFVMGas::create_species()
+{
+  if (!set.species) return;
+  std::array<sdph::fvm::SpeciesBc, 6> sbc;
+  std::vector<int> count(6, 0);
+  for (const auto &p : set.patches) count[p.face]++;
+  for (int f = 0; f < 6; f++) {
+    sbc[f].y = set.face_y[f] >= 0.0 ? set.face_y[f] : set.species_y0;
+    sbc[f].patch_y.assign(count[f], sbc[f].y);
+  }
+  for (const auto &[index, y] : set.species_patches) {
+    const int face = set.patches[index].face;
+    int within = 0;    // the patch's index among those of its face
+    for (int q = 0; q < index; q++) within += set.patches[q].face == face ? 1 : 0;
+    sbc[face].patch_y[within] = y;
+  }
+  species_eq = std::make_unique<sdph::fvm::GasSpecies>(*solver, set.liquid.vapour_diffusivity,
+                                                       set.species_y0, sbc);
+  if (set.ideal_gas) {
+    set_ideal_density();
+    solver->rho_old = solver->rho;
+    for (int d = 0; d < 3; d++) solver->rho_face_old[d] = solver->rho_face[d];
+    energy_eq->rho_prev = species_eq->rho_prev = solver->rho;
+  }
+}
+
+// rho/g ideal: the solver's density from T_g (and with species the mixture molar mass of Y)
+void FixFVMGas::set_ideal_density()
+{
+  if (species_eq)
+    species_eq->set_ideal_density(*solver, *energy_eq, set.p_ref, set.molar_mass,
+                                  set.liquid.molar_mass);
+  else
+    energy_eq->set_ideal_density(*solver, set.p_ref, set.molar_mass);
+}
+
+double FixFVMGas::absolute_pressure() const
+{
+  return set.ideal_gas ? set.p_ref : kStandardAtmosphere;
+}
+
+double FixFVMGas::air_molar_mass() const
+{
+  return set.ideal_gas ? set.molar_mass : sdph::kMolarMassDryAir;
 }
 
 /* ----------------------------------------------------------------------
@@ -638,6 +721,7 @@ void FixFVMGas::setup(int)
 {
   follow_decomposition();    // a `balance` command since the last run
   if (energy_eq) check_particle_temperatures();
+  if (set.sdph_atoms) check_wet_atoms();
   unconverged_at_run_start = record.unconverged_steps;
   gas_steps_this_run = 0;
   worst_residuals[0] = worst_residuals[1] = 0.0;
@@ -737,8 +821,12 @@ void FixFVMGas::couple(bool allow_solve)
   if (gas_step && set.two_way) deposit_drag(npc);
   // 2b. gas-solids heat (energy yes, PHYSICS.md section 6)
   if (energy_eq) exchange_heat(npc, allow_solve, a);
-  // 3. the gas step with those sources
-  if (gas_step) advance_gas();
+  // 3. the gas step with those sources (the vapour's momentum is handed over with the drag)
+  if (gas_step) {
+    advance_gas();
+    for (std::size_t n = 0; n < npc; n++)
+      for (int d = 0; d < 3; d++) stored[pcs[n].i][kVapourMomentumX + d] = 0.0;
+  }
   // 4. grid -> particles: drag, pressure-gradient force, phi_gs and heat
   apply_to_particles(npc, allow_solve, a);
   record.last_force_step = step;
@@ -746,7 +834,8 @@ void FixFVMGas::couple(bool allow_solve)
 
   if (allow_solve && vtk && step % set.vtk_every == 0) {
     const double time = update->atime + (step - update->atimestep) * update->dt;
-    const std::string failed = vtk->write(*solver, energy_eq.get(), step, time, world);
+    const std::string failed =
+        vtk->write(*solver, energy_eq.get(), species_eq.get(), step, time, world);
     if (!failed.empty()) error->one(FLERR, "fix fvm/gas: cannot open VTK file {}", failed);
   }
 }
@@ -793,6 +882,7 @@ void FixFVMGas::deposit_gas_fraction(std::size_t)
     solver->keep_gas_fraction_as_previous();
     if (energy_eq) energy_eq->alpha_prev = solver->alpha;
     if (turbulence) turbulence->alpha_prev = solver->alpha;
+    if (species_eq) species_eq->alpha_prev = solver->alpha;
   }
 }
 
@@ -813,6 +903,11 @@ void FixFVMGas::interpolate_gas_state(std::size_t npc, const sdph::fvm::FaceFiel
     sdph::fvm::interpolate_faces(b, pc.st, u_gas, ug);
     pc.slip = sdph::slip_speed(ug, a.v[pc.i], b.dim);
     pc.rho_g = set.ideal_gas ? sdph::fvm::interpolate_cell(b, pc.st, s.rho) : set.rho_g;
+    pc.temp_g = pc.y_g = 0.0;
+    if (species_eq) {
+      pc.temp_g = sdph::fvm::interpolate_cell(b, pc.st, energy_eq->T);
+      pc.y_g = sdph::fvm::interpolate_cell(b, pc.st, species_eq->Y);
+    }
   }
 }
 
@@ -846,6 +941,7 @@ void FixFVMGas::compute_drag(std::size_t npc, const AtomArrays &a)
 void FixFVMGas::deposit_drag(std::size_t npc)
 {
   const Block &b = solver->block;
+  const double dt_gas = update->dt * set.nevery;
   for (int d = 0; d < b.dim; d++) {
     std::fill(drag.k[d].begin(), drag.k[d].end(), 0.0);
     std::fill(drag.s[d].begin(), drag.s[d].end(), 0.0);
@@ -853,7 +949,9 @@ void FixFVMGas::deposit_drag(std::size_t npc)
   for (std::size_t n = 0; n < npc; n++) {
     const ParticleCoupling &pc = pcs[n];
     double ks[3];
-    for (int d = 0; d < b.dim; d++) ks[d] = pc.k * pc.vstar[d];
+    // with the momentum S v_s of the vapour released since the last gas step (PHYSICS.md 7)
+    for (int d = 0; d < b.dim; d++)
+      ks[d] = pc.k * pc.vstar[d] + stored[pc.i][kVapourMomentumX + d] / dt_gas;
     sdph::fvm::deposit_faces(b, pc.st, pc.k, drag.k, ks, drag.s);
   }
   if (turbulence) deposit_turbulence_sources(npc);
@@ -935,8 +1033,11 @@ void FixFVMGas::advance_gas()
   if (energy_eq) {
     update_inlet_temperatures(false);
     // ideal gas: the density of the current T_g (one gas step behind the energy equation)
-    if (set.ideal_gas) energy_eq->set_ideal_density(*solver, set.p_ref, set.molar_mass);
+    if (set.ideal_gas) set_ideal_density();
   }
+  // species: the vapour the particles deposited (pending, summed into the owners by the
+  // deposit) is the continuity's mass source of this step
+  if (species_eq) species_eq->mass_source(dt_gas, drag.mass);
   if (set.two_way) {    // the drag deposited, all components in one exchange
     double *fields[6];
     for (int d = 0; d < b.dim; d++) {
@@ -949,7 +1050,8 @@ void FixFVMGas::advance_gas()
   record.mass_in_total += r.mass_in;
   record.mass_out_total += r.mass_out;
   record.last_imbalance =
-      ((r.mass_in - r.mass_out) - (r.inventory_after - r.inventory_before)) / r.inventory_after;
+      ((r.mass_in - r.mass_out + r.mass_source) - (r.inventory_after - r.inventory_before)) /
+      r.inventory_after;
   record.last_res_u = r.residual_u;
   record.last_res_c = r.residual_c;
   last_iterations = r.iterations;
@@ -971,6 +1073,7 @@ void FixFVMGas::advance_gas()
                  step);
   }
   if (turbulence) advance_turbulence(dt_gas);
+  if (species_eq) advance_species(dt_gas);
   gas_steps_this_run++;
   if (!r.converged) {
     record.unconverged_steps++;
@@ -1030,6 +1133,148 @@ void FixFVMGas::apply_to_particles(std::size_t npc, bool allow_solve, const Atom
     }
   }
   record_coupling_force(fsum);
+}
+
+/* ----------------------------------------------------------------------
+   evaporation of wet groups (species; PHYSICS.md section 7, doc/fix_fvm_gas_energy.rst
+   "Evaporation")
+------------------------------------------------------------------------- */
+
+FixFVMGas::VapourField FixFVMGas::vapour_field() const
+{
+  if (!species_eq) return {};
+  return {&set.liquid, &species_eq->pending, absolute_pressure()};
+}
+
+// species with atom_style sdph: the wet groups of the fix group dry
+bool FixFVMGas::evaporating() const
+{
+  return set.sdph_atoms && energy_eq && vapour_field().liquid;
+}
+
+// Every wet group of the fix group must be able to evaporate: an atom_style sdph group (not a
+// DEM sphere) with a usable wet state, and a liquid from the species keyword.
+void FixFVMGas::check_wet_atoms()
+{
+  const AtomArrays a = atom_arrays();
+  const VapourField vf = vapour_field();
+  int wet = 0;
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(a.mask[i] & groupbit) || !(a.fvol0[i] > 0.0)) continue;
+    wet++;
+    if (a.is_dem(i))
+      error->one(FLERR,
+                 "fix fvm/gas: atom {} is a DEM sphere with fvol0 {}: only atom_style sdph groups "
+                 "(dmean > 0) evaporate",
+                 atom->tag[i], a.fvol0[i]);
+    if (!vf.liquid || !energy_eq)
+      error->one(FLERR,
+                 "fix fvm/gas: atom {} is wet (fvol0 {}) but there is no liquid data for its "
+                 "evaporation: give the keywords energy yes and species NAME file LIQUID",
+                 atom->tag[i], a.fvol0[i]);
+    const sdph::WetParticle p{a.rmass[i], a.sdph->ngrain[i],  a.sdph->mgrain0[i],
+                              a.fvol0[i], core_density(i, a), a.dmean[i],
+                              a.dvar[i],  a.temp[i],          particle_c_s(i, a.c_s_type)};
+    const std::string problem = sdph::check_wet_particle(p, vf.liquid->density, domain->dimension);
+    if (!problem.empty())
+      error->one(FLERR, "fix fvm/gas: wet atom {} (set_sdph fvol0, mgrain0): {}", atom->tag[i],
+                 problem);
+  }
+  have_wet_atoms = exchange->max(wet) > 0;
+  if (have_wet_atoms) check_fix_order();
+}
+
+// The liquid goes at the start of a step, before fix sdph's predictor takes the temperature
+// rate: fix sdph must come after this fix (evaporate()).
+void FixFVMGas::check_fix_order() const
+{
+  const int me = modify->find_fix(id);
+  for (int k = 0; k < me; k++)
+    if (strcmp(modify->fix[k]->style, "sdph") == 0)
+      error->all(FLERR,
+                 "fix fvm/gas: with evaporation define fix fvm/gas before fix {} (sdph): the "
+                 "grains lose their liquid at the start of a step, before fix sdph integrates",
+                 modify->fix[k]->id);
+}
+
+// At the start of a step (before fix sdph): each wet group of the fix group evaporates over the
+// step with the gas of the last gas step at its position (sdph::evaporate_particle); the vapour,
+// its enthalpy and momentum go to the gas with the weights of the drag and heat.  A mass change
+// here, before the forces of the step, keeps a run split in two equal to an unbroken one.
+void FixFVMGas::evaporate()
+{
+  const VapourField vf = vapour_field();
+  const AtomArrays a = atom_arrays();
+  const std::size_t npc = make_stencils(a);
+  interpolate_gas_state(npc, solver->u, a);
+  int boiling = 0;
+  for (std::size_t n = 0; n < npc; n++)
+    if (a.is_wet(pcs[n].i)) release_vapour(pcs[n], a, vf, boiling);
+  double *fields[2] = {vf.pending->data(), energy_eq->pending.data()};
+  exchange->add_halo(solver->block, fields, 2);
+  boiling_last_step = boiling;
+}
+
+// One wet group: the new mass, temperature and grain size; rho follows the mass (the group's
+// SPH volume m / rho is kept: its grains shrink in place); the temperature rate of the last
+// step, which fix sdph applies once more, is rescaled so that it brings the same heat.
+void FixFVMGas::release_vapour(const ParticleCoupling &pc, const AtomArrays &a,
+                               const VapourField &vf, int &boiling)
+{
+  const Block &b = solver->block;
+  const int i = pc.i;
+  sdph::GasAtParticle gas;
+  gas.temp = pc.temp_g;    // interpolate_gas_state
+  gas.vapour_mass_fraction = pc.y_g;
+  gas.density = pc.rho_g;
+  gas.viscosity = set.mu_g;
+  gas.slip = pc.slip;
+  gas.absolute_pressure = vf.absolute_pressure;
+  gas.heat_capacity = set.cp_g;
+  gas.air_molar_mass = air_molar_mass();
+  AtomVecSDPH &s = *a.sdph;
+  const sdph::WetParticle p{a.rmass[i], s.ngrain[i],        s.mgrain0[i],
+                            a.fvol0[i], core_density(i, a), a.dmean[i],
+                            a.dvar[i],  a.temp[i],          particle_c_s(i, a.c_s_type)};
+  const sdph::ParticleEvaporationStep step =
+      sdph::evaporate_particle(*vf.liquid, p, gas, b.dim, update->dt);
+  if (step.clipped) stored[i][kClips] += 1.0;
+  if (step.regime == sdph::EvaporationRegime::boiling) boiling++;
+  if (step.vapour_mass == 0.0) return;
+  if (!(step.mass > 0.0))
+    error->one(FLERR,
+               "fix fvm/gas: atom {} (grains without a core, fvol0 1) has evaporated completely "
+               "at step {}: give the grains a core (fvol0 < 1) or delete the group before",
+               atom->tag[i], update->ntimestep);
+  atom->rho[i] *= step.mass / p.mass;
+  a.dtemp[i] *= p.mass / step.mass;
+  a.rmass[i] = step.mass;
+  a.temp[i] = step.temp;
+  s.dmean[i] = step.dmean;
+  s.dvar[i] = step.dvar;
+  sdph::fvm::deposit_cell(b, pc.st, step.vapour_mass, *vf.pending);
+  sdph::fvm::deposit_cell(b, pc.st, step.vapour_enthalpy, energy_eq->pending);
+  for (int d = 0; d < b.dim; d++) stored[i][kVapourMomentumX + d] += step.vapour_mass * a.v[i][d];
+  stored[i][kLatentHeld] += step.latent_heat_held;
+}
+
+// Thermo outputs of evaporation (vector elements 33-36, doc/fix_fvm_gas_energy.rst): liquid
+// left in the fix group's wet groups [kg], latent heat held by the vapour they released [J,
+// h_fg,0 per kg, cumulative], condensation clips (cumulative), groups boiling at the last step.
+double FixFVMGas::evaporation_vector(int n)
+{
+  if (!set.sdph_atoms || n >= kEvaporationVectorSize) return 0.0;
+  const AtomVecSDPH *avec = AtomVecSDPH::of(atom);
+  double local[kEvaporationVectorSize] = {0.0, 0.0, 0.0, static_cast<double>(boiling_last_step)};
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(atom->mask[i] & groupbit)) continue;
+    local[0] += avec->liquid_mass(i);
+    local[1] += stored[i][kLatentHeld];
+    local[2] += stored[i][kClips];
+  }
+  double total[kEvaporationVectorSize];
+  MPI_Allreduce(local, total, kEvaporationVectorSize, MPI_DOUBLE, MPI_SUM, world);
+  return total[n];
 }
 
 void FixFVMGas::check_finite(const char *where)
@@ -1121,6 +1366,8 @@ double FixFVMGas::compute_vector(int n)
       return coupling_totals()[3];
     default:
       if (n == kUnconvergedElement) return static_cast<double>(record.unconverged_steps);
+      if (n >= kEvaporationElement) return evaporation_vector(n - kEvaporationElement);
+      if (n >= kSpeciesFirstElement) return species_vector(n - kSpeciesFirstElement);
       if (n >= kTurbulenceElement) return turbulence_vector(n - kTurbulenceElement);
       return n >= kVectorSize ? energy_vector(n - kVectorSize) : 0.0;
   }
@@ -1193,10 +1440,55 @@ double FixFVMGas::turbulence_vector(int n)
   }
 }
 
+// Thermo outputs of species (vector elements 29-32, doc/fix_fvm_gas_energy.rst): vapour in the
+// box [kg] (with that deposited for the next gas step), out through the outlets, in through
+// the inlets and deposited by the particles, cumulative [kg].
+double FixFVMGas::species_vector(int n)
+{
+  if (!species_eq) return 0.0;
+  switch (n) {
+    case 0: {
+      const double m = species_eq->local_vapour_mass();
+      double t = 0.0;
+      MPI_Allreduce(&m, &t, 1, MPI_DOUBLE, MPI_SUM, world);
+      return t;
+    }
+    case 1:
+      return record.vapour_out_total;
+    case 2:
+      return record.vapour_in_total;
+    case 3:
+      return record.vapour_deposited_total;
+    default:
+      return 0.0;
+  }
+}
+
+// The vapour step after the energy's, with the same face mass fluxes; the vapour deposited
+// entered the continuity as its mass source.
+void FixFVMGas::advance_species(double dt_gas)
+{
+  const Block &b = solver->block;
+  const sdph::fvm::SpeciesReport sr = species_eq->step(dt_gas);
+  record.vapour_in_total += sr.inflow;
+  record.vapour_out_total += sr.outflow;
+  record.vapour_deposited_total += sr.deposited;
+  int bad = 0;
+  for (int k = 0; k < b.n[2]; k++)
+    for (int j = 0; j < b.n[1]; j++)
+      for (int i = 0; i < b.n[0]; i++)
+        if (!std::isfinite(species_eq->Y[b.idx(i, j, k)])) bad = 1;
+  if (exchange->max(bad) > 0)
+    error->all(FLERR,
+               "fix fvm/gas: non-finite vapour mass fraction after the species step at step {}",
+               update->ntimestep);
+}
+
 void FixFVMGas::write_restart(FILE *fp)
 {
-  const std::vector<double> list = sdph::fvm::gather_gas_state(
-      *solver, energy_eq.get(), set.ideal_gas, record, world, false, turbulence.get());
+  const std::vector<double> list =
+      sdph::fvm::gather_gas_state(*solver, energy_eq.get(), species_eq.get(), set.ideal_gas,
+                                  record, world, false, turbulence.get());
   if (comm->me == 0) {
     const int size = static_cast<int>(list.size() * sizeof(double));
     fwrite(&size, sizeof(int), 1, fp);
@@ -1220,16 +1512,18 @@ void FixFVMGas::load_state(const double *list)
     error->all(FLERR,
                "fix fvm/gas: turbulence kepsilon, but the restart file holds a laminar gas "
                "state (no k and eps to continue from)");
-  if (!sdph::fvm::load_gas_state(*solver, energy_eq.get(), set.ideal_gas, list, comm->me, record,
-                                 turbulence.get()))
+  if (!sdph::fvm::load_gas_state(*solver, energy_eq.get(), species_eq.get(), set.ideal_gas, list,
+                                 comm->me, record, turbulence.get()))
     error->all(FLERR,
-               "fix fvm/gas: restart file has a different grid (or other energy / rho/g ideal "
-               "settings)");
+               "fix fvm/gas: restart file has a different grid (or other energy / species / rho/g "
+               "ideal settings)");
 }
 
 double FixFVMGas::memory_usage()
 {
-  return static_cast<double>(solver->block.size) * sizeof(double) * 40 +
+  // the solver's fields, energy's and species' (Y, alpha_prev, rho_prev, pending and work)
+  const int fields = 40 + (species_eq ? 6 : 0);
+  return static_cast<double>(solver->block.size) * sizeof(double) * fields +
       static_cast<double>(pcs.capacity()) *
       (sizeof(ParticleCoupling) + sizeof(sdph::fvm::GenericStencils));
 }

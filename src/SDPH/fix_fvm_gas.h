@@ -22,8 +22,8 @@
    group (atom_style sdph or DEM spheres); doc/fix_fvm_gas.rst, PHYSICS.md sections 4-8.
    The style class is glue: the keywords are parsed by fvm_gas_settings, the halo exchange
    is fvm_mpi_exchange, the output fvm_gas_output, and the physics lives in the LAMMPS-free
-   units sdph_fvm_solver, sdph_fvm_energy, sdph_fvm_coupling, sdph_interphase, sdph_drag and
-   sdph_heat.
+   units sdph_fvm_solver, sdph_fvm_energy, sdph_fvm_species, sdph_fvm_coupling,
+   sdph_interphase, sdph_drag and sdph_heat.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -38,6 +38,7 @@ FixStyle(fvm/gas,FixFVMGas);
 #include "fix.h"
 #include "fvm_gas_output.h"
 #include "fvm_gas_settings.h"
+#include "sdph_evaporation.h"
 #include "sdph_fvm_coupling.h"
 
 #include <array>
@@ -48,6 +49,7 @@ FixStyle(fvm/gas,FixFVMGas);
 namespace sdph {
 namespace fvm {
   class GasEnergy;
+  class GasSpecies;
 }    // namespace fvm
 }    // namespace sdph
 
@@ -82,6 +84,14 @@ class FixFVMGas : public Fix {
   const sdph::fvm::GasSolver *gas_solver() const { return solver.get(); }
   // The gas energy equation (energy yes; nullptr otherwise).
   const sdph::fvm::GasEnergy *gas_energy() const { return energy_eq.get(); }
+  // The vapour transport (species; nullptr otherwise).
+  const sdph::fvm::GasSpecies *gas_species() const { return species_eq.get(); }
+  // The absolute pressure of the gas for the vapour's partial pressure X_v p_abs (PHYSICS.md
+  // section 7): p_ref of rho/g ideal, else one standard atmosphere.
+  double absolute_pressure() const;
+  // The molar mass of the dry gas the vapour mixes with (X_v, M_mix): that of rho/g ideal, else
+  // dry air's.
+  double air_molar_mass() const;
 
  private:
   sdph::fvm::FvmGasSettings set;
@@ -95,6 +105,7 @@ class FixFVMGas : public Fix {
   std::unique_ptr<sdph::fvm::KEpsilonTransport> turbulence;
   sdph::fvm::ParticleTurbulenceSources particle_turbulence;
   double turbulence_clips[2] = {0.0, 0.0};
+  std::unique_ptr<sdph::fvm::GasSpecies> species_eq;
   std::unique_ptr<sdph::fvm::GasVtkWriter> vtk;
   std::array<std::vector<int>, 3> grid_bounds;    // the cells of each rank the grid was made with
   sdph::fvm::GasRunRecord record;
@@ -127,7 +138,22 @@ class FixFVMGas : public Fix {
   // A run's setup at that same step (a second `run`, or after read_restart) re-applies
   // them instead of recomputing from the full-step velocity, so that split runs continue
   // exactly like unbroken ones.
-  enum StoredColumn { kForceX, kForceY, kForceZ, kThetaSource, kHeat, kStored };
+  // Evaporation (wet groups with species) adds: the momentum of the vapour released since the
+  // last gas step (handed to the gas with the drag), the latent heat held by the vapour the
+  // atom released (h_fg,0 v, cumulative) and its condensation clips.
+  enum StoredColumn {
+    kForceX,
+    kForceY,
+    kForceZ,
+    kThetaSource,
+    kHeat,
+    kVapourMomentumX,
+    kVapourMomentumY,
+    kVapourMomentumZ,
+    kLatentHeld,
+    kClips,
+    kStored
+  };
   double **stored = nullptr;
   double signature_at_force[2];    // position_signature at the end of the last run (NaN: unknown)
   void position_signature(double *signature) const;
@@ -143,6 +169,24 @@ class FixFVMGas : public Fix {
   double particle_c_s(int i, const double *c_s_type) const;
   double particle_rho_s(int i, const AtomArrays &a) const;
 
+  // evaporation of wet groups (species; PHYSICS.md section 7, doc/fix_fvm_gas_energy.rst)
+  struct VapourField {
+    const sdph::LiquidProperties *liquid = nullptr;    // nullptr: no species, no evaporation
+    std::vector<double> *pending = nullptr;            // kg of vapour per cell for the gas step
+    double absolute_pressure = 0.0;
+  };
+  VapourField vapour_field() const;
+  bool evaporating() const;
+  double core_density(int i, const AtomArrays &a) const;
+  void check_wet_atoms();
+  void check_fix_order() const;
+  void evaporate();
+  void release_vapour(const ParticleCoupling &pc, const AtomArrays &a, const VapourField &vf,
+                      int &boiling);
+  int boiling_last_step = 0;      // this rank's boiling groups at the last evaporation
+  bool have_wet_atoms = false;    // the fix group held wet groups at the run's setup
+  double evaporation_vector(int n);
+
   // the steps of a coupling pass (couple)
   void couple(bool allow_solve);
   std::size_t make_stencils(const AtomArrays &a);
@@ -153,6 +197,7 @@ class FixFVMGas : public Fix {
   void deposit_drag(std::size_t npc);
   void exchange_heat(std::size_t npc, bool allow_solve, const AtomArrays &a);
   void advance_gas();
+  void advance_species(double dt_gas);
   void apply_to_particles(std::size_t npc, bool allow_solve, const AtomArrays &a);
 
   void create_grid();
@@ -161,6 +206,8 @@ class FixFVMGas : public Fix {
   void advance_turbulence(double dt_gas);
   void deposit_turbulence_sources(std::size_t npc);
   double turbulence_vector(int n);
+  void create_species();
+  void set_ideal_density();
   // the cells of each rank along each axis, from the subdomain split (comm->xsplit, ...)
   std::array<std::vector<int>, 3> cell_bounds() const;
   void require_ghost_width(const std::array<std::vector<int>, 3> &bounds, bool rebalanced) const;
@@ -173,6 +220,7 @@ class FixFVMGas : public Fix {
   void check_particle_temperatures() const;
   void check_finite(const char *where);
   double energy_vector(int n);
+  double species_vector(int n);
 };
 
 }    // namespace LAMMPS_NS

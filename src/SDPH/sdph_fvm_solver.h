@@ -15,9 +15,11 @@
 //    source s [N] (DragSources: the drag beta V (v_s - v_g) split as s - k v_g);
 //  - density: constant (gas.rho), or a per-cell field rho set by the caller before each step
 //    (variable_density, the low-Mach ideal gas of sdph_fvm_energy.h): continuity
-//    d(alpha rho)/dt + div(alpha rho u) = 0 with the face density rho_face (mean of the two
+//    d(alpha rho)/dt + div(alpha rho u) = S_g with the face density rho_face (mean of the two
 //    cells, the inlet density on inlet faces) in every mass flux, momentum with the cell and
-//    face densities, and the time derivative of alpha rho in the pressure correction.
+//    face densities, and the time derivative of alpha rho in the pressure correction;
+//  - S_g: the gas mass the particles release (DragSources::mass, evaporation of
+//    sdph_fvm_species.h; zero without), a source of the pressure correction.
 #pragma once
 
 #include "sdph_fvm_grid.h"
@@ -63,6 +65,7 @@ namespace fvm {
     double residual_c = 0.0;        // continuity residual (before the last correction)
     bool converged = false;
     double mass_in = 0.0, mass_out = 0.0;                    // kg through the boundary in this step
+    double mass_source = 0.0;    // kg released into the gas by the particles in this step
     double inventory_before = 0.0, inventory_after = 0.0;    // kg of gas in the grid
   };
 
@@ -70,16 +73,20 @@ namespace fvm {
   // drag on the faces of each axis as an implicit coefficient k [kg/s] and an explicit
   // source s [N], the drag force beta V (v_s - v_g) on the gas split as s - k v_g.  The
   // deposit reaches the ghost layers: the caller sums them into their owners (add_halo)
-  // before the step.
+  // before the step.  `mass` is the gas mass the particles release (evaporation, PHYSICS.md
+  // section 7) [kg/s per cell, owned cells], the source S_g of the continuity (T1-1); empty:
+  // none.
   struct DragSources {
     std::array<std::vector<double>, 3> k, s;
-    // zero, sized to the block's storage
+    std::vector<double> mass;
+    // zero, sized to the block's storage (no mass source)
     void clear(const Block &b)
     {
       for (int d = 0; d < 3; d++) {
         k[d].assign(b.size, 0.0);
         s[d].assign(b.size, 0.0);
       }
+      mass.clear();
     }
   };
 
