@@ -63,9 +63,9 @@ int face_index(const char *word)
 
 FixWallPenalty::FixWallPenalty(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), h_keyword(0.0), noslip(true), eps_t_given(false), stiffness_given(false),
-    dt_check(DtCheck::WARN), dt_limit(0.0), closest_local(0.0), dt_reported(false),
-    dt_warned(false), clock_time(0.0), clock_step(0), beyond_local(0.0), beyond_all(0.0),
-    reduced(false), dissipated_local(0.0), kick_fraction(1.0)
+    local_stiffness(false), up{0.0, 0.0, 0.0}, gravity(0.0), top(0.0), dt_check(DtCheck::WARN),
+    dt_limit(0.0), dt_reported(false), dt_warned(false), clock_time(0.0), clock_step(0),
+    beyond_local(0.0), beyond_all(0.0), reduced(false), dissipated_local(0.0), kick_fraction(1.0)
 {
   const std::string cmd = "fix wall/penalty";
   wall_velocity[0] = wall_velocity[1] = wall_velocity[2] = 0.0;
@@ -131,8 +131,14 @@ FixWallPenalty::FixWallPenalty(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else if (word == "stiffness") {
       need(iarg, 1);
-      params.stiffness = number(iarg, 1);
-      if (!(params.stiffness > 0.0)) error->all(FLERR, "{}: stiffness must be > 0", cmd);
+      local_stiffness = strcmp(arg[iarg + 1], "local") == 0;
+      if (!local_stiffness) {
+        if (!utils::is_double(arg[iarg + 1]))
+          error->all(FLERR, "{}: stiffness needs a number or local, not {}", cmd,
+                     std::string(arg[iarg + 1]));
+        params.stiffness = number(iarg, 1);
+        if (!(params.stiffness > 0.0)) error->all(FLERR, "{}: stiffness must be > 0 or local", cmd);
+      }
       stiffness_given = true;
       iarg += 2;
     } else if (word == "dt/check") {
@@ -273,15 +279,12 @@ void FixWallPenalty::find_smoothing_length()
 }
 
 /* ----------------------------------------------------------------------
-   K of normal repulsive, unless given: g (H + 2h) (sdph_wall_penalty.h,
-   hydrostatic_stiffness) from the fix gravity acting on this fix's group
-   (or on all) and the extent H of the group along gravity, found once at
-   the first run's setup (kept over runs and in restart files)
+   the fix gravity acting on this fix's group (or on all): g and the unit
+   vector against it, for K of normal repulsive unless a number is given
 ------------------------------------------------------------------------- */
 
-void FixWallPenalty::find_stiffness()
+void FixWallPenalty::find_gravity()
 {
-  if (params.normal != wp::Normal::repulsive || params.stiffness > 0.0) return;
   double gvec_sum[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < modify->nfix; k++) {
     Fix *fix = modify->fix[k];
@@ -292,32 +295,70 @@ void FixWallPenalty::find_stiffness()
     if (gvec && dim == 1)
       for (int a = 0; a < 3; a++) gvec_sum[a] += gvec[a];
   }
-  const double g =
+  gravity =
       std::sqrt(gvec_sum[0] * gvec_sum[0] + gvec_sum[1] * gvec_sum[1] + gvec_sum[2] * gvec_sum[2]);
-  if (!(g > 0.0))
+  if (!(gravity > 0.0))
     error->all(FLERR,
-               "fix wall/penalty: normal repulsive needs keyword stiffness, or a fix gravity on "
-               "group {} (or all) to derive it from",
+               "fix wall/penalty: normal repulsive needs keyword stiffness with a number, or a "
+               "fix gravity on group {} (or all) to derive it from",
                group->names[igroup]);
+  for (int a = 0; a < 3; a++) up[a] = -gvec_sum[a] / gravity;
+}
 
-  // extent of the group along gravity: one reduction of (lowest, -highest)
+/* ----------------------------------------------------------------------
+   highest position of the group along `up` (and the lowest, if asked):
+   one reduction of (-highest, lowest)
+------------------------------------------------------------------------- */
+
+double FixWallPenalty::group_height(bool lowest_too, double *lowest)
+{
   double local[2] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max()};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(atom->mask[i] & groupbit)) continue;
     const double *x = atom->x[i];
-    const double up = -(x[0] * gvec_sum[0] + x[1] * gvec_sum[1] + x[2] * gvec_sum[2]) / g;
-    local[0] = std::min(local[0], up);
-    local[1] = std::min(local[1], -up);
+    const double height = x[0] * up[0] + x[1] * up[1] + x[2] * up[2];
+    local[0] = std::min(local[0], -height);
+    local[1] = std::min(local[1], height);
   }
   double global[2];
-  MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MIN, world);
-  const double height = std::max(-global[1] - global[0], 0.0);
-  params.stiffness = wp::hydrostatic_stiffness(g, height, params.h);
+  MPI_Allreduce(local, global, lowest_too ? 2 : 1, MPI_DOUBLE, MPI_MIN, world);
+  if (lowest_too) *lowest = global[1];
+  return -global[0];
+}
+
+/* ----------------------------------------------------------------------
+   K of normal repulsive, unless given: g (H + 2h) (sdph_wall_penalty.h,
+   hydrostatic_stiffness) from the fix gravity and the extent H of the group
+   along gravity, found once at the first run's setup (kept over runs and in
+   restart files); with stiffness local, g (H_i + 2h) per atom and step
+   (post_force), H_i the atom's depth below the group's top
+------------------------------------------------------------------------- */
+
+void FixWallPenalty::find_stiffness()
+{
+  if (params.normal != wp::Normal::repulsive) return;
+  if (local_stiffness) {
+    if (gravity > 0.0) return;    // found at the first run
+    find_gravity();
+    if (comm->me == 0)
+      utils::logmesg(lmp,
+                     "fix wall/penalty: repulsion stiffness local: K = g (H_i + 2h) per atom, "
+                     "g = {:.6g} m/s2, 2h = {:.6g} m, H_i the depth of the atom below the top of "
+                     "group {}\n",
+                     gravity, 2.0 * params.h, group->names[igroup]);
+    return;
+  }
+  if (params.stiffness > 0.0) return;
+  find_gravity();
+  double lowest = 0.0;
+  const double highest = group_height(true, &lowest);
+  const double height = std::max(highest - lowest, 0.0);
+  params.stiffness = wp::hydrostatic_stiffness(gravity, height, params.h);
   if (comm->me == 0)
     utils::logmesg(lmp,
                    "fix wall/penalty: repulsion stiffness K = g (H + 2h) = {:.6g} m/s2 x ({:.6g} "
                    "+ {:.6g}) m = {:.6g} m2/s2 (H: extent of group {} along gravity)\n",
-                   g, height, 2.0 * params.h, params.stiffness, group->names[igroup]);
+                   gravity, height, 2.0 * params.h, params.stiffness, group->names[igroup]);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -386,7 +427,9 @@ void FixWallPenalty::post_force(int vflag)
   beyond_local = 0.0;
   reduced = false;
   const bool repulsive = params.normal == wp::Normal::repulsive;
-  closest_local = std::numeric_limits<double>::max();
+  stiffest_local = Contact();
+  if (repulsive && local_stiffness) top = group_height(false, nullptr);
+  wp::Parameters atom_params = params;    // K of this atom with stiffness local
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -394,6 +437,10 @@ void FixWallPenalty::post_force(int vflag)
       error->one(FLERR, "fix wall/penalty: non-finite position or velocity of atom {} at step {}",
                  atom->tag[i], update->ntimestep);
     const double m = rmass ? rmass[i] : mass[type[i]];
+    if (repulsive && local_stiffness) {
+      const double depth = top - (x[i][0] * up[0] + x[i][1] * up[1] + x[i][2] * up[2]);
+      atom_params.stiffness = wp::hydrostatic_stiffness(gravity, std::max(depth, 0.0), params.h);
+    }
     double total[3] = {0.0, 0.0, 0.0};
     bool beyond = false;
 
@@ -401,10 +448,13 @@ void FixWallPenalty::post_force(int vflag)
     // velocity vb at the contact, del = vector from the wall point to the atom).
     auto apply = [&](size_t w, const double n[3], double d, const double vb[3],
                      const double del[3]) {
-      if (repulsive && d > 0.0) closest_local = std::min(closest_local, d);
+      if (repulsive) {
+        const double rate = wp::repulsion_spring_rate(d, params.h, atom_params.stiffness);
+        if (rate > stiffest_local.rate) stiffest_local = {rate, d, atom_params.stiffness};
+      }
       const double vrel[3] = {v[i][0] - vb[0], v[i][1] - vb[1], v[i][2] - vb[2]};
       double a[3];
-      if (!wp::wall_acceleration(vrel, n, d, dt, params, a)) return;
+      if (!wp::wall_acceleration(vrel, n, d, dt, atom_params, a)) return;
       const double fw[3] = {m * a[0], m * a[1], m * a[2]};
       for (int k = 0; k < 3; k++) {
         total[k] += fw[k];
@@ -469,27 +519,37 @@ void FixWallPenalty::post_force(int vflag)
 }
 
 /* ----------------------------------------------------------------------
-   time-step limit of the repulsion (from the closest atom, the stiffest);
+   time-step limit of the repulsion (from the stiffest contact: the closest
+   atom, or with stiffness local the one with the largest k(d) of its own K);
    report it once per run, warn or stop when dt exceeds it (as pair
    sdph/ktgf does with its limit), count the steps over it for post_run
 ------------------------------------------------------------------------- */
 
 void FixWallPenalty::check_time_step()
 {
-  double closest = 0.0;
-  MPI_Allreduce(&closest_local, &closest, 1, MPI_DOUBLE, MPI_MIN, world);
-  const bool any = closest < 2.0 * params.h;
-  const double limit = any ? wp::repulsion_time_step_limit(closest, params.h, params.stiffness)
+  // the largest rate over the ranks, and the distance and K of that contact from its rank
+  struct {
+    double rate;
+    int rank;
+  } mine{stiffest_local.rate, comm->me}, stiffest{0.0, 0};
+  MPI_Allreduce(&mine, &stiffest, 1, MPI_DOUBLE_INT, MPI_MAXLOC, world);
+  const bool any = stiffest.rate > 0.0;
+  double contact[2] = {stiffest_local.distance, stiffest_local.stiffness};
+  auto fetch_contact = [&] {
+    MPI_Bcast(contact, 2, MPI_DOUBLE, stiffest.rank, world);
+  };
+  const double limit = any ? 1.0 / std::sqrt(stiffest.rate)
                            : std::numeric_limits<double>::infinity();
   dt_limit = any ? limit : 0.0;
   if (!dt_reported) {
     dt_reported = true;
+    if (any) fetch_contact();
     if (comm->me == 0) {
       if (any)
         utils::logmesg(lmp,
                        "fix wall/penalty: time-step limit {:.6g} s (repulsion K = {:.6g} m2/s2, "
-                       "closest atom at {:.6g} h); timestep {:.6g} s\n",
-                       limit, params.stiffness, closest / params.h, update->dt);
+                       "stiffest contact at {:.6g} h); timestep {:.6g} s\n",
+                       limit, contact[1], contact[0] / params.h, update->dt);
       else
         utils::logmesg(lmp, "fix wall/penalty: no atom within 2h of a wall; timestep {:.6g} s\n",
                        update->dt);
@@ -497,10 +557,11 @@ void FixWallPenalty::check_time_step()
   }
   if (dt_check == DtCheck::NONE || !dt_tally.record(update->dt, limit, update->ntimestep)) return;
   if (dt_check == DtCheck::WARN && dt_warned) return;
+  fetch_contact();
   const std::string excess = fmt::format(
       "fix wall/penalty: timestep {} exceeds the time-step limit {} of the repulsion (K = {} "
-      "m2/s2, closest atom at {} h) on step {}",
-      update->dt, limit, params.stiffness, closest / params.h, update->ntimestep);
+      "m2/s2, stiffest contact at {} h) on step {}",
+      update->dt, limit, contact[1], contact[0] / params.h, update->ntimestep);
   if (dt_check == DtCheck::ERROR) error->all(FLERR, excess + "; use a smaller timestep");
   dt_warned = true;
   if (comm->me == 0)

@@ -72,10 +72,19 @@ class FixWallPenalty : public Fix {
   bool noslip;         // tangential noslip (default) or freeslip
   bool eps_t_given;
   bool stiffness_given;    // K of normal repulsive given (else g (H + 2h) at the first run)
+  bool local_stiffness;    // stiffness local: K = g (H_i + 2h) per atom, H_i its depth
+  double up[3];            // unit vector against gravity, and g (stiffness from gravity)
+  double gravity;
+  double top;    // stiffness local: highest position of the group along up, this step
   enum class DtCheck { NONE, WARN, ERROR };
-  DtCheck dt_check;               // what a timestep above the repulsion's limit does
-  double dt_limit;                // time-step limit of the repulsion, last step (0: none)
-  double closest_local;           // smallest distance d > 0 of a group atom within 2h, this rank
+  DtCheck dt_check;       // what a timestep above the repulsion's limit does
+  double dt_limit;        // time-step limit of the repulsion, last step (0: none)
+  struct Contact {        // the stiffest contact of the repulsion, this rank and step
+    double rate = 0.0;    // spring rate k(d) [1/s^2]
+    double distance = 0.0;
+    double stiffness = 0.0;    // its K
+  };
+  Contact stiffest_local;
   bool dt_reported, dt_warned;    // this run
   sdph::TimeStepTally dt_tally;
   double wall_velocity[3];    // keyword vwall: velocity of every wall of this fix
@@ -94,7 +103,9 @@ class FixWallPenalty : public Fix {
   double elapsed_time();
   double face_position(const Wall &wall, double time) const;
   void find_smoothing_length();
+  void find_gravity();
   void find_stiffness();
+  double group_height(bool lowest_too, double *lowest);
   void check_time_step();
   void reduce();
 };

@@ -527,17 +527,20 @@ TEST(FixWallPenalty, SettledBedLoadsTheFloorWithItsWeight)
 }
 
 // normal repulsive: a 2-D SDPH bed of 16 x 16 particles (pair sdph/ktgf, the paper's
-// grains, spacing and h; bottom row started at 0.7 dx, near its balance) on a repulsive
-// floor, K = g (H + 2h) found by the fix, settles for 0.5 s and is then followed for 1 s.
-// (a) Periodic in x: no grain moves more than 0.01 h (measured 2.5e-4 h) and the floor's
-// load (the fix's output) averaged over the second equals the weight within 2 % (measured
-// 1e-6).  (b) Between two repulsive side walls (no-slip): the walls together carry the
-// weight (floor + side walls' vertical loads, within 2 %), the side walls a lateral load,
-// no grain leaves; the bed creeps along the side walls by 0.11 h in the second (0.23 h with
-// three rows of fixed SDPH particles as side walls and floor instead: a creep of the
-// pseudo-fluid at any side boundary, not of this wall; still 0.033 h/s, steady, after
-// 2.5 s of settling; with the paper's damper as one side wall, 2 of the 256 grains were
-// lost through it within 1.5 s).
+// grains, spacing and h; bottom row started at 0.7 dx, near its balance) settles for 1 s
+// and is then followed for 1 s.  (a) On a repulsive floor, periodic in x, K = g (H + 2h)
+// found by the fix: no grain moves more than 0.01 h (measured 2.3e-4 h) and the floor's load
+// (the fix's output) averaged over the second equals the weight within 2 % (measured
+// 1e-6).  (b) Between two repulsive no-slip side walls, with stiffness local (K = g (H_i +
+// 2h) per atom): the floor alone carries the weight within 2 % (measured 0.8 %; with the
+// global K of (a) 4.2 %, the no-slip side walls pulling the bed down: the repulsion then
+// holds the deep particles of the wall layer closer to the side wall than the shallow ones,
+// the bed's edge leans and the pair's push normal to it lifts the layer), all walls
+// together within 2 % (measured 2e-5), the side walls carry a lateral load, no grain leaves.
+// The issue's 0.01 h in 1 s is not met against the side walls: measured 0.045 h (0.090 h
+// with the global K), bounded here at 0.07 h; it is a slow creep of the pseudo-fluid next
+// to the wall (doc/validation/wall_penalty.md: unchanged with 4 times the frictional
+// viscosity or half the timestep, larger with free-slip or frictional side walls).
 namespace {
 
 struct RestingBed {
@@ -573,7 +576,7 @@ timestep 5e-5
 )");
   if (side_walls)
     commands(lmp.get(),
-             "fix w all wall/penalty ylo EDGE xlo EDGE xhi EDGE normal repulsive\n"
+             "fix w all wall/penalty ylo EDGE xlo EDGE xhi EDGE normal repulsive stiffness local\n"
              "variable vertical equal f_w[2]+f_w[5]+f_w[8]\n"
              "variable side equal f_w[4]\nvariable beyond equal f_w[10]\n"
              "variable limit equal f_w[11]");
@@ -584,9 +587,9 @@ timestep 5e-5
              "variable beyond equal f_w[4]\nvariable limit equal f_w[5]");
   commands(lmp.get(),
            "variable floor equal f_w[2]\nthermo_style custom step v_vertical v_side\n"
-           "run 10000");
+           "run 20000");
   const auto settled = gather_atoms(lmp.get(), {"x", "y"});
-  commands(lmp.get(), "fix load all ave/time 1 20000 30000 v_vertical v_floor v_side\nrun 20000");
+  commands(lmp.get(), "fix load all ave/time 1 20000 40000 v_vertical v_floor v_side\nrun 20000");
   const auto held = gather_atoms(lmp.get(), {"x", "y", "mass"});
   RestingBed bed;
   for (const auto &[id, f] : held) {
@@ -611,30 +614,38 @@ TEST(FixWallPenalty, RepulsiveFloorAndSideWallsHoldASDPHBed)
   const double hp = 1.5 * 0.0057;
   const std::string dir = scratch_dir("wall_repulsive_bed");
   for (bool side_walls : {false, true}) {
-    const auto bed = resting_bed(side_walls, dir + "/log.lammps");
+    const auto bed = resting_bed(side_walls, dir + (side_walls ? "/log.side" : "/log.periodic"));
     std::printf("[ measured ] repulsive walls, 16x16 SDPH bed %s: max displacement over 1 s "
-                "%.3e h; walls' vertical load %.6g N/m (floor %.6g) vs weight %.6g N/m "
-                "(ratio %.6f); xlo wall load %.4g N/m; time-step limit %.3g s\n",
-                side_walls ? "between side walls" : "periodic in x", bed.drift / hp,
-                bed.vertical_load, bed.floor_load, bed.weight, bed.vertical_load / bed.weight,
-                bed.side_load, bed.limit);
+                "%.3e h; walls' vertical load %.6g N/m (floor %.6g, ratio %.6f) vs weight "
+                "%.6g N/m (ratio %.6f); xlo wall load %.4g N/m; time-step limit %.3g s\n",
+                side_walls ? "between side walls (stiffness local)" : "periodic in x",
+                bed.drift / hp, bed.vertical_load, bed.floor_load, bed.floor_load / bed.weight,
+                bed.weight, bed.vertical_load / bed.weight, bed.side_load, bed.limit);
     SCOPED_TRACE(side_walls ? "side walls" : "periodic");
     ASSERT_EQ(bed.atoms, 256u);
     EXPECT_NEAR(bed.vertical_load / bed.weight, 1.0, 0.02);
+    EXPECT_NEAR(bed.floor_load / bed.weight, 1.0, 0.02) << "the floor alone";
     EXPECT_EQ(bed.beyond, 0.0) << "atoms beyond a wall";
     EXPECT_GT(bed.limit, 20 * 5e-5) << "the repulsion's limit is far above the timestep";
     if (!side_walls) {
       EXPECT_LT(bed.drift, 0.01 * hp);
     } else {
       EXPECT_GT(bed.side_load, 0.0) << "the bed presses on its side wall";
-      EXPECT_LT(bed.drift, 0.2 * hp);    // measured 0.11 h; fixed-particle walls 0.23 h
+      EXPECT_LT(bed.drift, 0.07 * hp);    // measured 0.045 h; the issue's 0.01 h is not met
     }
   }
-  std::ifstream in(dir + "/log.lammps");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("fix wall/penalty: repulsion stiffness K = g (H + 2h) = 9.81 m/s2 x"),
+  auto read = [&](const std::string &name) {
+    std::ifstream in(dir + name);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  const std::string periodic = read("/log.periodic"), side = read("/log.side");
+  EXPECT_NE(periodic.find("fix wall/penalty: repulsion stiffness K = g (H + 2h) = 9.81 m/s2 x"),
             std::string::npos);
-  EXPECT_NE(text.find("fix wall/penalty: time-step limit "), std::string::npos);
+  EXPECT_NE(side.find("fix wall/penalty: repulsion stiffness local: K = g (H_i + 2h) per atom, "
+                      "g = 9.81 m/s2"),
+            std::string::npos);
+  for (const auto *text : {&periodic, &side})
+    EXPECT_NE(text->find("fix wall/penalty: time-step limit "), std::string::npos);
 }
 
 // normal repulsive with a single sphere: dropped at 0.5 and 3 m/s it never reaches the
@@ -840,12 +851,20 @@ TEST(FixWallPenalty, BadInputGivesNamedErrors)
   expect_error("fix w all wall/penalty zlo 0.0 h 0.01 stiffness 5",
                "fix wall/penalty: stiffness needs normal repulsive");
   expect_error("fix w all wall/penalty zlo 0.0 h 0.01 normal repulsive stiffness 0",
-               "fix wall/penalty: stiffness must be > 0");
+               "fix wall/penalty: stiffness must be > 0 or local");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 normal repulsive stiffness global",
+               "fix wall/penalty: stiffness needs a number or local, not global");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 stiffness local",
+               "fix wall/penalty: stiffness needs normal repulsive");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 normal repulsive stiffness local\n"
+               "fix n all nve\nrun 0",
+               "fix wall/penalty: normal repulsive needs keyword stiffness with a number, or a "
+               "fix gravity on group all");
   expect_error("fix w all wall/penalty zlo 0.0 h 0.01 dt/check maybe",
                "fix wall/penalty: dt/check must be warn, error or no, not maybe");
   expect_error("fix w all wall/penalty zlo 0.0 h 0.01 normal repulsive\nfix n all nve\nrun 0",
-               "fix wall/penalty: normal repulsive needs keyword stiffness, or a fix gravity on "
-               "group all");
+               "fix wall/penalty: normal repulsive needs keyword stiffness with a number, or a "
+               "fix gravity on group all");
   expect_error("fix w all wall/penalty zlo 0.0\nfix n all nve\nrun 0",
                "fix wall/penalty: keyword h is required unless pair_style sdph/ktgf provides it");
   expect_error("region c sphere 0.5 0.5 0.5 0.1\nfix w all wall/penalty region c h 0.01\n"

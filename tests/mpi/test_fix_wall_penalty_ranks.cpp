@@ -37,15 +37,17 @@ velocity all set v_vx v_vy v_vz units box
 )";
 
 // normal: "" (the default damper) or " normal repulsive" (K = g (H + 2h) found from the
-// atoms on both ranks) for the box faces; the ball's wall then has a given stiffness.
-std::string run_script(const std::string &normal)
+// atoms on both ranks) for the box faces, with `faces` appended there (" stiffness local":
+// K per atom from its depth below the top, found over both ranks every step); the ball's
+// wall then has a given stiffness.
+std::string run_script(const std::string &normal, const std::string &faces = "")
 {
   const std::string ball = normal.empty() ? "" : normal + " stiffness 2";
   return "region ball sphere 0.1 0.05 0.05 0.02 side out units box\n"
          "neighbor 0.002 bin\nneigh_modify every 1 delay 0 check yes\n"
          "fix n all nve\nfix g all gravity 9.81 vector 0 0 -1\n"
          "fix w all wall/penalty xlo EDGE xhi EDGE ylo EDGE yhi EDGE zlo EDGE zhi EDGE h 0.00855" +
-      normal + "\nfix b all wall/penalty region ball h 0.00855 eps 500 eps/t 100" + ball +
+      normal + faces + "\nfix b all wall/penalty region ball h 0.00855 eps 500 eps/t 100" + ball +
       "\ntimestep 1e-5\nrun 6000\n";
 }
 
@@ -103,4 +105,10 @@ TEST(FixWallPenaltyRanks, OneAndTwoRanksAgree)
 TEST(FixWallPenaltyRanks, OneAndTwoRanksAgreeWithRepulsiveWalls)
 {
   one_and_two_ranks_agree(run_script(" normal repulsive"));
+}
+
+// stiffness local: the same agreement (the group's top is reduced over the ranks each step).
+TEST(FixWallPenaltyRanks, OneAndTwoRanksAgreeWithLocalStiffness)
+{
+  one_and_two_ranks_agree(run_script(" normal repulsive", " stiffness local"));
 }
