@@ -529,15 +529,15 @@ TEST(FixWallPenalty, SettledBedLoadsTheFloorWithItsWeight)
 // normal repulsive: a 2-D SDPH bed of 16 x 16 particles (pair sdph/ktgf, the paper's
 // grains, spacing and h; bottom row started at 0.7 dx, near its balance) settles for 1 s
 // and is then followed for 1 s.  (a) On a repulsive floor, periodic in x, K = g (H + 2h)
-// found by the fix: no grain moves more than 0.01 h (measured 2.3e-4 h) and the floor's load
+// found by the fix: no grain moves more than 0.01 h (measured 2.3e-7 h) and the floor's load
 // (the fix's output) averaged over the second equals the weight within 2 % (measured
-// 1e-6).  (b) Between two repulsive no-slip side walls, with stiffness local (K = g (H_i +
-// 2h) per atom): the floor alone carries the weight within 2 % (measured 0.8 %; with the
-// global K of (a) 4.2 %, the no-slip side walls pulling the bed down: the repulsion then
+// < 1e-6).  (b) Between two repulsive no-slip side walls, with stiffness local (K = g (H_i +
+// 2h) per atom): the floor alone carries the weight within 2 % (measured 0.78 %; with the
+// global K of (a) 3.7 %, the no-slip side walls pulling the bed down: the repulsion then
 // holds the deep particles of the wall layer closer to the side wall than the shallow ones,
 // the bed's edge leans and the pair's push normal to it lifts the layer), all walls
-// together within 2 % (measured 2e-5), the side walls carry a lateral load, no grain leaves.
-// The 0.01 h in 1 s is not met against the side walls: measured 0.045 h (0.090 h
+// together within 2 % (measured 8e-6), the side walls carry a lateral load, no grain leaves.
+// The 0.01 h in 1 s is not met against the side walls: measured 0.045 h (0.058 h
 // with the global K), bounded here at 0.07 h; it is a slow creep of the pseudo-fluid next
 // to the wall (doc/validation/wall_penalty.md: unchanged with 4 times the frictional
 // viscosity or half the timestep, larger with free-slip or frictional side walls).
