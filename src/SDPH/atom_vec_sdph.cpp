@@ -75,8 +75,8 @@ AtomVecSDPH::AtomVecSDPH(LAMMPS *lmp) :
   // that mass and size changes by evaporation reach the ghosts too); rates are summed
   // back from ghosts for newton_pair on; rates never migrate, they are recomputed.  The wet
   // state (mgrain0 fvol0) is read for owned atoms only: it migrates and is in restart files,
-  // not in ghosts, and not in the Atoms section of data files (set it with set_sdph), so
-  // that existing data files stay valid.
+  // not in ghosts; it is in the Atoms section of data files only with atom_style sdph wet
+  // (process_args), so that existing data files stay valid.
   compat::set_fields(fields_grow,
                      "rmass rho drho vest ngrain dmean dvar theta dtheta temp dtemp mgrain0 fvol0");
   compat::set_fields(fields_copy,
@@ -93,6 +93,22 @@ AtomVecSDPH::AtomVecSDPH(LAMMPS *lmp) :
   compat::set_fields(fields_data_atom, "id type rmass rho ngrain dmean dvar theta temp x");
   compat::set_fields(fields_data_vel, "id v");
 
+  setup_fields();
+}
+
+/* ----------------------------------------------------------------------
+   atom_style sdph [wet]: with wet, the Atoms section of data files carries the wet state
+   mgrain0 fvol0 after temp (before x)
+------------------------------------------------------------------------- */
+
+void AtomVecSDPH::process_args(int narg, char **arg)
+{
+  if (narg == 0) return;
+  if (narg > 1 || strcmp(arg[0], "wet") != 0)
+    error->all(FLERR, "atom_style sdph: unknown argument {} (the only one is wet)", arg[0]);
+  wet_data = true;
+  compat::set_fields(fields_data_atom,
+                     "id type rmass rho ngrain dmean dvar theta temp mgrain0 fvol0 x");
   setup_fields();
 }
 
@@ -200,7 +216,15 @@ void AtomVecSDPH::data_atom_post(int ilocal)
   }
   vest[ilocal][0] = vest[ilocal][1] = vest[ilocal][2] = 0.0;
   drho[ilocal] = dtheta[ilocal] = dtemp[ilocal] = 0.0;
-  mgrain0[ilocal] = fvol0[ilocal] = 0.0;    // not in data files: a dry group until set_sdph
+  if (!wet_data) {
+    mgrain0[ilocal] = fvol0[ilocal] = 0.0;    // not in the data file: a dry group until set_sdph
+  } else if (!(fvol0[ilocal] >= 0.0 && fvol0[ilocal] <= 1.0) ||
+             !(std::isfinite(mgrain0[ilocal]) && mgrain0[ilocal] >= 0.0)) {
+    error->one(FLERR,
+               "Invalid wet state mgrain0 {} fvol0 {} in Atoms section of data file for atom {} "
+               "(atom_style sdph wet): mgrain0 >= 0 and fvol0 in [0,1]",
+               mgrain0[ilocal], fvol0[ilocal], atom->tag[ilocal]);
+  }
 }
 
 /* ----------------------------------------------------------------------

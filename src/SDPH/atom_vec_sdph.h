@@ -41,6 +41,7 @@ class AtomVecSDPH : public AtomVec {
   AtomVecSDPH(class LAMMPS *);
   ~AtomVecSDPH() override;
 
+  void process_args(int, char **) override;
   void grow_pointers() override;
   void force_clear(int, size_t) override;
   void create_atom_post(int) override;
@@ -67,6 +68,7 @@ class AtomVecSDPH : public AtomVec {
  private:
   double *rmass, *rho, *drho;
   double **vest;
+  bool wet_data = false;    // atom_style sdph wet: mgrain0 fvol0 in the Atoms section
 
   void register_field(const char *name, double **address);
 };

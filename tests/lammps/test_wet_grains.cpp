@@ -15,6 +15,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 using namespace sdph_test;
 
@@ -100,6 +104,64 @@ TEST(WetGrains, RestartKeepsTheWetStateDataFilesDoNot)
     EXPECT_EQ(a[2], 0.0);
     EXPECT_EQ(a[3], 0.0);
   }
+}
+
+// atom_style sdph wet: the Atoms section carries mgrain0 fvol0 (after temp), so write_data /
+// read_data keep the wet state bit for bit; a bad value in the file, a dry data file read
+// with wet, and an unknown atom_style argument are errors.
+TEST(WetGrains, AtomStyleWetKeepsTheWetStateInDataFiles)
+{
+  const std::string dir = scratch_dir("wet_grains_data");
+  std::string script = wet_bed;
+  const std::string plain = "atom_style sdph\n";
+  script.replace(script.find(plain), plain.size(), "atom_style sdph wet\n");
+  auto writer = make_lammps();
+  commands(writer.get(), script);
+  commands(writer.get(), "write_data " + dir + "/wet.data");
+  auto reader = make_lammps();
+  commands(reader.get(),
+           "units si\natom_style sdph wet\natom_modify map array\nread_data " + dir + "/wet.data");
+  const auto atoms = gather_atoms(reader.get(), {"mgrain0", "fvol0"});
+  ASSERT_EQ(atoms.size(), 48u);
+  int wet = 0;
+  for (const auto &[id, a] : atoms) wet += a[1] > 0.0;
+  EXPECT_EQ(wet, 36);    // every fourth atom is dry
+  expect_same_atoms(writer.get(), reader.get(),
+                    {"mass", "dmean", "dvar", "temp", "mgrain0", "fvol0", "mliquid"}, 0.0, 0.0);
+  // a data file of the dry style has two columns fewer
+  auto dry = make_lammps();
+  commands(dry.get(), wet_bed);
+  commands(dry.get(), "write_data " + dir + "/dry.data");
+  EXPECT_NE(error_of("units si\natom_style sdph wet\nread_data " + dir + "/dry.data").find("Atoms"),
+            std::string::npos);
+  // fvol0 1.5 in the file (the column before x)
+  {
+    std::ifstream in(dir + "/wet.data");
+    std::ofstream out(dir + "/bad.data");
+    std::string line;
+    bool atoms_section = false, changed = false;
+    while (std::getline(in, line)) {
+      if (line.rfind("Atoms", 0) == 0) atoms_section = true;
+      if (line.rfind("Velocities", 0) == 0) atoms_section = false;
+      std::istringstream words(line);
+      std::vector<std::string> w;
+      for (std::string s; words >> s;) w.push_back(s);
+      if (atoms_section && !changed && w.size() == 17 && w[0] == "5") {
+        w[10] = "1.5";
+        line.clear();
+        for (const auto &s : w) line += s + " ";
+        changed = true;
+      }
+      out << line << "\n";
+    }
+    ASSERT_TRUE(changed);
+  }
+  EXPECT_NE(error_of("units si\natom_style sdph wet\nread_data " + dir + "/bad.data")
+                .find("Invalid wet state mgrain0"),
+            std::string::npos);
+  EXPECT_NE(error_of("units si\natom_style sdph damp\n")
+                .find("atom_style sdph: unknown argument damp (the only one is wet)"),
+            std::string::npos);
 }
 
 // Out-of-range wet state: errors naming the keyword, the value and the atom; a rejected
