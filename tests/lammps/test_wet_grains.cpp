@@ -132,8 +132,10 @@ TEST(WetGrains, AtomStyleWetKeepsTheWetStateInDataFiles)
   auto dry = make_lammps();
   commands(dry.get(), wet_bed);
   commands(dry.get(), "write_data " + dir + "/dry.data");
-  EXPECT_NE(error_of("units si\natom_style sdph wet\nread_data " + dir + "/dry.data").find("Atoms"),
-            std::string::npos);
+  // LAMMPS 29Sep2021: "Incorrect atom format in data file"; 4Feb2025 names the Atoms section
+  EXPECT_NE(
+      error_of("units si\natom_style sdph wet\nread_data " + dir + "/dry.data").find("format"),
+      std::string::npos);
   // fvol0 1.5 in the file (the column before x)
   {
     std::ifstream in(dir + "/wet.data");
