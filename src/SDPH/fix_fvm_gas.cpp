@@ -470,6 +470,10 @@ void FixFVMGas::create_turbulence()
   if (!set.kepsilon) return;
   turbulence = std::make_unique<sdph::fvm::KEpsilonTransport>(
       *solver, set.k_eps, set.turbulence_inlet, set.k_initial, set.eps_initial);
+  // the wall viscosity reads the cell-centre speeds with the boundary faces (an inlet's
+  // velocity), as after a restart or a move of the grid (load_gas_state): without the ghosts a
+  // fresh grid's first step differed from one moved by balance before it (5e-6 in k)
+  solver->update_ghosts();
   turbulence->update_solver();
   particle_turbulence.clear(solver->block);
   if (vtk) vtk->set_turbulence(turbulence.get());

@@ -79,12 +79,9 @@ void compare(const std::string &name, const std::string &procs, double tol_v, do
   const auto two = gather_atoms(parallel.get(), f);
   ASSERT_EQ(one.size(), 110u);
   ASSERT_EQ(two.size(), one.size());
-  double vmax = 0.0, worst = 0.0, worst_x = 0.0, worst_vector = 0.0;
-  for (const auto &[id, v] : one) vmax = std::max(vmax, std::hypot(v[2], v[3]));
-  for (const auto &[id, v] : one) {
-    for (int k : {2, 3}) worst = std::max(worst, std::fabs(two.at(id)[k] - v[k]) / vmax);
-    for (int k : {0, 1}) worst_x = std::max(worst_x, std::fabs(two.at(id)[k] - v[k]));
-  }
+  const AtomDifferences diff = planar_atom_differences(one, two);
+  const double worst = diff.velocity, worst_x = diff.position;
+  double worst_vector = 0.0;
   EXPECT_LT(worst, tol_v) << "largest velocity difference relative to the largest velocity";
   EXPECT_LT(worst_x, tol_v * 0.24) << "largest position difference (m, the box height 0.24 m)";
   // compute_vector is collective: every rank asks

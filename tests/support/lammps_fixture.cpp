@@ -187,4 +187,22 @@ void expect_same_atoms(LAMMPS_NS::LAMMPS *a, LAMMPS_NS::LAMMPS *b,
   }
 }
 
+AtomDifferences planar_atom_differences(const std::map<long, std::vector<double>> &one,
+                                        const std::map<long, std::vector<double>> &two)
+{
+  AtomDifferences d;
+  EXPECT_EQ(two.size(), one.size());
+  for (const auto &[id, v] : one) d.max_speed = std::max(d.max_speed, std::hypot(v[2], v[3]));
+  for (const auto &[id, v] : one) {
+    if (two.count(id) != 1) {
+      ADD_FAILURE() << "atom " << id << " missing";
+      continue;
+    }
+    const std::vector<double> &w = two.at(id);
+    for (int k : {2, 3}) d.velocity = std::max(d.velocity, std::fabs(w[k] - v[k]) / d.max_speed);
+    for (int k : {0, 1}) d.position = std::max(d.position, std::fabs(w[k] - v[k]));
+  }
+  return d;
+}
+
 }    // namespace sdph_test

@@ -51,6 +51,15 @@ std::pair<Lammps, Lammps> unbroken_and_restarted(const std::string &scene, const
 void expect_same_atoms(LAMMPS_NS::LAMMPS *a, LAMMPS_NS::LAMMPS *b,
                        const std::vector<std::string> &properties, double rel, double floor);
 
+// The largest differences between two gathers of the same atoms whose first four properties
+// are x, y, vx, vy (e.g. serial and parallel runs of a 2-D scene): velocity relative to the
+// largest speed of `one`, and position (absolute); fails if the atom sets differ.
+struct AtomDifferences {
+  double max_speed = 0.0, velocity = 0.0, position = 0.0;
+};
+AtomDifferences planar_atom_differences(const std::map<long, std::vector<double>> &one,
+                                        const std::map<long, std::vector<double>> &two);
+
 // Builds a scene with the input lines `build` on one rank, writes it to `file` in a fresh
 // scratch directory named `name` (rank 0 writes, all ranks wait) and returns the path: the
 // one starting point of a comparison between rank counts.
