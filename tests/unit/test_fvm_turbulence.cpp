@@ -625,9 +625,17 @@ double channel_bulk_velocity(int ny, double delta_plus, double &y_plus, int &ste
 //    4 % off);
 //  - against the log law for the bulk velocity, U_b / u_tau = (ln(E delta+) - 1)/kappa (the
 //    log law averaged over the half-channel, no wake).  Measured U_b/u_tau 19.29 and 19.17
-//    against 18.73, tau_w ratio 0.9495 and 0.9600: the k-epsilon core lies above the log law
-//    (centreline u+ 21.5 against 21.0, a wake), so this is 5.05 % and 4.0 % off; tolerance 7 %
-//    (the 5 % is just missed at y+ 30).
+//    against 18.73, tau_w ratio 0.9495 and 0.9600 (5.05 % and 4.0 % off); tolerance 7 %: the
+//    issue's 5 % is beyond the standard model with wall functions on these grids, not a
+//    defect (doc/validation/turbulence.md, doc/validation/kepsilon_channel.py).  An
+//    independent 1-D code of the same finite volumes gives 19.287 and 19.167 (the discrete
+//    model is implemented as stated); the model's own grid-converged answer (its ODE on 640
+//    intervals above the wall-function point, the log law below) is 19.047 and 18.863, tau_w
+//    ratio 0.971 and 0.988: about 3 % and 1 % is the k-epsilon core above the log law
+//    (centreline u+ 21.28 against 21.16), the rest the wall cell's coupling to the next cell
+//    on the coarse grid (refining only the core, 144 cells, does not remove it: 0.945 and
+//    0.958).  Dean's C_f = 0.073 Re_b^-1/4 (experiments) gives U_b/u_tau 18.26, lower still
+//    (tau_w ratio 0.908 and 0.918): E = 9.8 puts the log law 0.37 u_tau above B = 5.2.
 TEST(FvmKEpsilon, ChannelWallShearMatchesTheLogLaw)
 {
   const double delta_plus = 600.0, u_tau = delta_plus * 1e-4;
