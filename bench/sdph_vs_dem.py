@@ -1,0 +1,102 @@
+#!/usr/bin/python3
+"""Summary of bench/sdph_vs_dem.sh: per run the cost (wall and CPU time, grain- or
+particle-steps per second), D_e(t), the detachment, the bed pressure drop before the jump
+and max |D_e - D_e(DEM)| over the growth, the cost ratio DEM/SDPH, and a plot of D_e(t).
+Usage: sdph_vs_dem.py OUT PPC...  (OUT holds log.dem, dem_bubble.txt, log.sdphP,
+sdph_bubbleP.txt)."""
+import re
+import sys
+
+import numpy as np
+
+
+def read_log(path):
+    text = open(path).read()
+    loops = [(float(a), int(b), int(c), int(d)) for a, b, c, d in re.findall(
+        r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)]
+    cpu = [float(c) for c in re.findall(r"([\d.]+)% CPU use", text)]
+    before = re.search(r"before jump: dp ([\d.eE+-]+) Pa carried/weight ([\d.eE+-]+)", text)
+    head = re.search(r"JETBED model (\S+) .*", text).group(0)
+    return {"loops": loops, "cpu": cpu, "dp": float(before.group(1)),
+            "carried": float(before.group(2)), "head": head}
+
+
+def read_series(path):
+    rows = [list(map(float, line.split())) for line in open(path)
+            if line.strip() and not line.startswith("#")]
+    return np.array(rows)
+
+
+def cost(log):
+    """Wall and CPU seconds (all ranks) of the whole run and of the jet phase (last run)."""
+    walls = [w for w, _, _, _ in log["loops"]]
+    nprocs = log["loops"][0][1]
+    cpus = [w * c / 100 * nprocs for w, c in zip(walls, log["cpu"])]
+    steps = sum(s for _, _, s, _ in log["loops"])
+    return sum(walls), walls[-1], sum(cpus), cpus[-1], steps, nprocs
+
+
+def detachment(series):
+    det = series[:, 3] > 0.5
+    if not det.any():
+        return None, None
+    k = int(np.argmax(det))
+    return series[k, 4], series[k, 5]
+
+
+def main():
+    out, ppcs = sys.argv[1], sys.argv[2:]
+    dem_log = read_log(f"{out}/log.dem")
+    dem = read_series(f"{out}/dem_bubble.txt")
+    atoms = dem_log["loops"][0][3]
+    wall, wall_jet, cpu, cpu_jet, steps, np_ = cost(dem_log)
+    tdet, dedet = detachment(dem)
+    t_growth = tdet if tdet is not None else dem[-1, 0]
+    det_text = (f"detached at t = {tdet:.4g} s with D_e {dedet:.4g} m" if tdet is not None
+                else f"not detached by t = {dem[-1, 0]:.3g} s")
+    print(f"DEM: {atoms} grains, {steps} steps on {np_} ranks: wall {wall:.1f} s (jet phase "
+          f"{wall_jet:.1f} s), CPU {cpu:.1f} s (jet {cpu_jet:.1f} s), "
+          f"{atoms * steps / wall:.3g} grain-steps/s; dp before the jump {dem_log['dp']:.1f} Pa "
+          f"(carried/weight {dem_log['carried']:.4f}); {det_text}")
+    print("DEM D_e(t): " + " ".join(f"{t:.3f}:{d:.4f}" for t, d in dem[:, :2]))
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    ax.plot(dem[:, 0], dem[:, 1] * 1000, "k-o", ms=3, label=f"CFD-DEM ({atoms} grains)")
+    window = (dem[:, 0] > 0) & (dem[:, 0] <= t_growth + 1e-9)
+    de_ref = dem[window, 1].max() if window.any() else 0.0
+    for p in ppcs:
+        log = read_log(f"{out}/log.sdph{p}")
+        s = read_series(f"{out}/sdph_bubble{p}.txt")
+        n = log["loops"][0][3]
+        w, wj, c, cj, st, npp = cost(log)
+        spacing = re.search(r"spacing (\S+)", log["head"]).group(1)
+        gpp = atoms / n
+        td, dd = detachment(s)
+        dtext = (f"detached at t = {td:.4g} s with D_e {dd:.4g} m" if td is not None
+                 else f"not detached by t = {s[-1, 0]:.3g} s")
+        de = np.interp(dem[window, 0], s[:, 0], s[:, 1])
+        err = np.abs(de - dem[window, 1]).max() if window.any() else float("nan")
+        rel = err / de_ref if de_ref > 0 else float("nan")
+        print(f"SDPH ppc {p}: spacing {float(spacing) * 1000:.3g} mm, {n} particles "
+              f"({gpp:.1f} DEM grains per particle), {st} steps on {npp} ranks: wall {w:.1f} s "
+              f"(jet phase {wj:.1f} s), CPU {c:.1f} s (jet {cj:.1f} s), "
+              f"{n * st / w:.3g} particle-steps/s; dp before the jump {log['dp']:.1f} Pa "
+              f"(carried/weight {log['carried']:.4f}); {dtext}; max |D_e - D_e(DEM)| over "
+              f"0 < t <= {t_growth:.3g} s = {err:.4f} m ({100 * rel:.0f} % of the DEM's "
+              f"largest D_e {de_ref:.4f} m); cost ratio DEM/SDPH of the jet phase: wall "
+              f"{wall_jet / wj:.0f}x, CPU {cpu_jet / cj:.0f}x")
+        print(f"SDPH ppc {p} D_e(t): " + " ".join(f"{t:.3f}:{d:.4f}" for t, d in s[:, :2]))
+        ax.plot(s[:, 0], s[:, 1] * 1000, "-", label=f"SDPH {float(spacing) * 1000:.3g} mm "
+                f"({gpp:.0f} grains/particle)")
+    ax.set_xlabel("t after the jump (s)")
+    ax.set_ylabel("bubble D_e (mm, per unit depth)")
+    ax.set_title("jet-bubbling bed: SDPH against CFD-DEM (examples/jet-bed)")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(f"{out}/sdph_vs_dem.png", dpi=120)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,51 @@
+#!/bin/sh
+# SDPH against CFD-DEM on the jet-bubbling bed of examples/jet-bed (issue 18): the DEM run
+# (in.dem, every grain a GRANULAR sphere) once, then SDPH (in.sdph) at PPC particles per gas
+# cell along each axis (default "1 2 3 4": spacings 5, 2.5, 1.67, 1.25 mm, 75 to 4.7 grains
+# of the DEM slab per particle), all on 2 ranks, 0.08 s after the jump; then
+# bench/sdph_vs_dem.py prints per run the wall time and CPU time on 2 ranks, grain- or
+# particle-steps per second, D_e(t) at the thermo samples, the detachment, the bed pressure
+# drop before the jump, max |D_e - D_e(DEM)| over the growth and the cost ratio DEM/SDPH,
+# and plots D_e(t) of all runs (bench/sdph_vs_dem.png, copied to doc/validation/figures).
+#   bench/sdph_vs_dem.sh [lmp] ; PPC="1 2 3 4" TEND=0.08 OUT=dir NP=2 override;
+#   REUSE=1 keeps the runs of OUT whose log is complete (the DEM run takes 20-40 minutes
+#   here).  SDPH settles for SDPH_SETTLE (0.1 s: the pseudo-fluid bed rings at its sound
+#   speed for that long, tests/lammps/test_jet_bed.cpp), DEM for DEM_SETTLE (0.05 s); both
+#   series count time from the jump.  VTK=1 writes the gas grids (DEM every 0.02 s, SDPH every 0.01 s) for porosity maps.
+set -e
+here=$(cd "$(dirname "$0")/.." && pwd)
+lmp=${1:-$here/build/lmp}
+PPC=${PPC:-"1 2 3 4"}
+TEND=${TEND:-0.08}
+NP=${NP:-2}
+DEM_SETTLE=${DEM_SETTLE:-0.05}
+SDPH_SETTLE=${SDPH_SETTLE:-0.1}
+OUT=${OUT:-${TMPDIR:-/tmp}/sdph_vs_dem_bench}
+mkdir -p "$OUT"
+OUT=$(cd "$OUT" && pwd)
+cp "$here/examples/jet-bed/jet_bed.in" "$here/examples/jet-bed/in.dem" \
+  "$here/examples/jet-bed/in.sdph" "$OUT/"    # LAMMPS reads its input as it goes
+cd "$OUT"
+complete() {
+  [ "${REUSE:-0}" = 1 ] || return 1
+  n=$(grep -c '^Loop time' "$1" 2>/dev/null) || n=0
+  [ "$n" -ge 2 ]
+}
+run() {    # run LOG INPUT VARS...
+  log=$1 input=$2
+  shift 2
+  mpirun --allow-run-as-root --oversubscribe -np "$NP" "$lmp" -in "$input" "$@" \
+    -var pot "$here/potentials" -var tend "$TEND" -log "$log" -screen none
+}
+vtk_dem=0 vtk_sdph=0
+[ "${VTK:-0}" = 1 ] && vtk_dem=2500
+complete log.dem || run log.dem in.dem -var settle "$DEM_SETTLE" -var thermo 250 \
+  -var series dem_bubble.txt -var vtk "$vtk_dem"
+for p in $PPC; do
+  [ "${VTK:-0}" = 1 ] && vtk_sdph=$((250 * p))
+  complete "log.sdph$p" || run "log.sdph$p" in.sdph -var ppc "$p" -var settle "$SDPH_SETTLE" \
+    -var thermo $((50 * p)) -var series "sdph_bubble$p.txt" -var vtk "$vtk_sdph"
+done
+/usr/bin/python3 "$here/bench/sdph_vs_dem.py" "$OUT" $PPC
+mkdir -p "$here/doc/validation/figures"
+cp "$OUT/sdph_vs_dem.png" "$here/doc/validation/figures/sdph_vs_dem.png"
