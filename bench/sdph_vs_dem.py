@@ -15,8 +15,8 @@ def read_log(path):
     loops = [(float(a), int(b), int(c), int(d)) for a, b, c, d in re.findall(
         r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)]
     cpu = [float(c) for c in re.findall(r"([\d.]+)% CPU use", text)]
-    before = re.search(r"before jump: dp ([\d.eE+-]+) Pa carried/weight ([\d.eE+-]+)", text)
-    head = re.search(r"JETBED model (\S+) .*", text).group(0)
+    before = re.search(r"^JETBED \S+ before jump: dp ([\d.eE+-]+) Pa carried/weight ([\d.eE+-]+)", text, re.M)
+    head = re.search(r"^JETBED model .*$", text, re.M).group(0)
     return {"loops": loops, "cpu": cpu, "dp": float(before.group(1)),
             "carried": float(before.group(2)), "head": head}
 
@@ -28,12 +28,15 @@ def read_series(path):
 
 
 def cost(log):
-    """Wall and CPU seconds (all ranks) of the whole run and of the jet phase (last run)."""
+    """Wall and CPU seconds (all ranks) of the runs in the log, their steps, the ranks, and
+    the wall and CPU seconds per simulated second (the settling and the jet alike: a run
+    cut short keeps the settling run's Loop time)."""
     walls = [w for w, _, _, _ in log["loops"]]
     nprocs = log["loops"][0][1]
     cpus = [w * c / 100 * nprocs for w, c in zip(walls, log["cpu"])]
     steps = sum(s for _, _, s, _ in log["loops"])
-    return sum(walls), walls[-1], sum(cpus), cpus[-1], steps, nprocs
+    dt = float(re.search(r" dt (\S+)", log["head"]).group(1))
+    return sum(walls), sum(cpus), steps, nprocs, sum(walls) / (steps * dt), sum(cpus) / (steps * dt)
 
 
 def detachment(series):
@@ -49,20 +52,21 @@ def main():
     dem_log = read_log(f"{out}/log.dem")
     dem = read_series(f"{out}/dem_bubble.txt")
     atoms = dem_log["loops"][0][3]
-    wall, wall_jet, cpu, cpu_jet, steps, np_ = cost(dem_log)
+    wall, cpu, steps, np_, wall_s, cpu_s = cost(dem_log)
     tdet, dedet = detachment(dem)
     t_growth = tdet if tdet is not None else dem[-1, 0]
     det_text = (f"detached at t = {tdet:.4g} s with D_e {dedet:.4g} m" if tdet is not None
                 else f"not detached by t = {dem[-1, 0]:.3g} s")
-    print(f"DEM: {atoms} grains, {steps} steps on {np_} ranks: wall {wall:.1f} s (jet phase "
-          f"{wall_jet:.1f} s), CPU {cpu:.1f} s (jet {cpu_jet:.1f} s), "
+    print(f"DEM: {atoms} grains, {steps} steps (logged runs) on {np_} ranks: wall {wall:.1f} s, "
+          f"CPU {cpu:.1f} s ({wall_s:.0f} s wall, {cpu_s:.0f} s CPU per simulated second), "
           f"{atoms * steps / wall:.3g} grain-steps/s; dp before the jump {dem_log['dp']:.1f} Pa "
           f"(carried/weight {dem_log['carried']:.4f}); {det_text}")
     print("DEM D_e(t): " + " ".join(f"{t:.3f}:{d:.4f}" for t, d in dem[:, :2]))
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4))
+    curve = []
     ax.plot(dem[:, 0], dem[:, 1] * 1000, "k-o", ms=3, label=f"CFD-DEM ({atoms} grains)")
     window = (dem[:, 0] > 0) & (dem[:, 0] <= t_growth + 1e-9)
     de_ref = dem[window, 1].max() if window.any() else 0.0
@@ -70,7 +74,7 @@ def main():
         log = read_log(f"{out}/log.sdph{p}")
         s = read_series(f"{out}/sdph_bubble{p}.txt")
         n = log["loops"][0][3]
-        w, wj, c, cj, st, npp = cost(log)
+        w, c, st, npp, ws, cs = cost(log)
         spacing = re.search(r"spacing (\S+)", log["head"]).group(1)
         gpp = atoms / n
         td, dd = detachment(s)
@@ -80,13 +84,25 @@ def main():
         err = np.abs(de - dem[window, 1]).max() if window.any() else float("nan")
         rel = err / de_ref if de_ref > 0 else float("nan")
         print(f"SDPH ppc {p}: spacing {float(spacing) * 1000:.3g} mm, {n} particles "
-              f"({gpp:.1f} DEM grains per particle), {st} steps on {npp} ranks: wall {w:.1f} s "
-              f"(jet phase {wj:.1f} s), CPU {c:.1f} s (jet {cj:.1f} s), "
+              f"({gpp:.1f} DEM grains per particle), {st} steps on {npp} ranks: wall {w:.1f} s, "
+              f"CPU {c:.1f} s ({ws:.1f} s wall, {cs:.1f} s CPU per simulated second), "
               f"{n * st / w:.3g} particle-steps/s; dp before the jump {log['dp']:.1f} Pa "
               f"(carried/weight {log['carried']:.4f}); {dtext}; max |D_e - D_e(DEM)| over "
               f"0 < t <= {t_growth:.3g} s = {err:.4f} m ({100 * rel:.0f} % of the DEM's "
-              f"largest D_e {de_ref:.4f} m); cost ratio DEM/SDPH of the jet phase: wall "
-              f"{wall_jet / wj:.0f}x, CPU {cpu_jet / cj:.0f}x")
+              f"largest D_e {de_ref:.4f} m); cost ratio DEM/SDPH per simulated second: wall "
+              f"{wall_s / ws:.0f}x, CPU {cpu_s / cs:.0f}x")
+        curve.append((ws, err, gpp))
+        # the paper's bed (2.46 million grains of 285 um, 0.5 m deep; 8800 SDPH particles at
+        # 5e-5 s) from the measured wall seconds per grain-step and per particle-step; the DEM
+        # step scaled as t_c ~ d / sqrt(H) (kn from the bed's load at a fixed overlap)
+        dem_dt = 8e-6 * (285e-6 / 1e-3) * (0.06 / 0.5) ** 0.5
+        dem_paper = wall / (atoms * steps) * 2.46e6 * 0.35 / dem_dt
+        sdph_paper = w / (n * st) * 8800 * 0.35 / 5e-5
+        print(f"SDPH ppc {p} extrapolated to the paper's bed (0.35 s simulated): DEM "
+              f"{dem_paper / 86400:.3g} days ({2.46e6 * 0.35 / dem_dt:.3g} grain-steps at "
+              f"{wall / (atoms * steps) * 1e6:.3g} us), SDPH {sdph_paper / 60:.3g} min "
+              f"({8800 * 0.35 / 5e-5:.3g} particle-steps at {w / (n * st) * 1e6:.3g} us): "
+              f"ratio {dem_paper / sdph_paper:.3g}x")
         print(f"SDPH ppc {p} D_e(t): " + " ".join(f"{t:.3f}:{d:.4f}" for t, d in s[:, :2]))
         ax.plot(s[:, 0], s[:, 1] * 1000, "-", label=f"SDPH {float(spacing) * 1000:.3g} mm "
                 f"({gpp:.0f} grains/particle)")
@@ -94,6 +110,13 @@ def main():
     ax.set_ylabel("bubble D_e (mm, per unit depth)")
     ax.set_title("jet-bubbling bed: SDPH against CFD-DEM (examples/jet-bed)")
     ax.legend(fontsize=8)
+    ax2.loglog([c for c, _, _ in curve], [max(e, 1e-4) * 1000 for _, e, _ in curve], "b-o")
+    for c, e, g in curve:
+        ax2.annotate(f"{g:.0f} grains/particle", (c, max(e, 1e-4) * 1000), fontsize=7)
+    ax2.axvline(wall_s, color="k", ls="--", label=f"CFD-DEM: {wall_s:.0f} s per simulated s")
+    ax2.set_xlabel("wall seconds per simulated second (2 ranks)")
+    ax2.set_ylabel("max |D_e - D_e(DEM)| over the growth (mm)")
+    ax2.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(f"{out}/sdph_vs_dem.png", dpi=120)
 
