@@ -15,10 +15,15 @@ def read_log(path):
     loops = [(float(a), int(b), int(c), int(d)) for a, b, c, d in re.findall(
         r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)]
     cpu = [float(c) for c in re.findall(r"([\d.]+)% CPU use", text)]
+    # average seconds per section over the ranks, summed over the runs
+    sections = {}
+    for name, avg in re.findall(r"^(Pair|Neigh|Comm|Output|Modify|Other) +\|[^|]*\| +([\d.eE+-]+)",
+                                text, re.M):
+        sections[name] = sections.get(name, 0.0) + float(avg)
     before = re.search(r"^JETBED \S+ before jump: dp ([\d.eE+-]+) Pa carried/weight ([\d.eE+-]+)", text, re.M)
     head = re.search(r"^JETBED model .*$", text, re.M).group(0)
     return {"loops": loops, "cpu": cpu, "dp": float(before.group(1)),
-            "carried": float(before.group(2)), "head": head}
+            "carried": float(before.group(2)), "head": head, "sections": sections}
 
 
 def read_series(path):
@@ -37,6 +42,12 @@ def cost(log):
     steps = sum(s for _, _, s, _ in log["loops"])
     dt = float(re.search(r" dt (\S+)", log["head"]).group(1))
     return sum(walls), sum(cpus), steps, nprocs, sum(walls) / (steps * dt), sum(cpus) / (steps * dt)
+
+
+def breakdown(log):
+    sec = log["sections"]
+    total = sum(sec.values())
+    return ", ".join(f"{k} {v:.1f} s ({100 * v / total:.0f} %)" for k, v in sec.items() if k != "Output")
 
 
 def detachment(series):
@@ -61,6 +72,8 @@ def main():
           f"CPU {cpu:.1f} s ({wall_s:.0f} s wall, {cpu_s:.0f} s CPU per simulated second), "
           f"{atoms * steps / wall:.3g} grain-steps/s; dp before the jump {dem_log['dp']:.1f} Pa "
           f"(carried/weight {dem_log['carried']:.4f}); {det_text}")
+    print(f"DEM timing (mean over ranks): {breakdown(dem_log)}; CPU use "
+          + "/".join(f"{c:.0f}%" for c in dem_log["cpu"]))
     print("DEM D_e(t): " + " ".join(f"{t:.3f}:{d:.4f}" for t, d in dem[:, :2]))
     import matplotlib
     matplotlib.use("Agg")
@@ -92,6 +105,8 @@ def main():
               f"largest D_e {de_ref:.4f} m); cost ratio DEM/SDPH per simulated second: wall "
               f"{wall_s / ws:.0f}x, CPU {cpu_s / cs:.0f}x")
         curve.append((ws, err, gpp))
+        print(f"SDPH ppc {p} timing (mean over ranks): {breakdown(log)}; CPU use "
+              + "/".join(f"{c:.0f}%" for c in log["cpu"]))
         # the paper's bed (2.46 million grains of 285 um, 0.5 m deep; 8800 SDPH particles at
         # 5e-5 s) from the measured wall seconds per grain-step and per particle-step; the DEM
         # step scaled as t_c ~ d / sqrt(H) (kn from the bed's load at a fixed overlap)

@@ -2,14 +2,16 @@
 # SDPH against CFD-DEM on the jet-bubbling bed of examples/jet-bed (issue 18): the DEM run
 # (in.dem, every grain a GRANULAR sphere) once, then SDPH (in.sdph) at PPC particles per gas
 # cell along each axis (default "1 2 3 4": spacings 5, 2.5, 1.67, 1.25 mm, 75 to 4.7 grains
-# of the DEM slab per particle), all on 2 ranks, 0.08 s after the jump; then
+# of the DEM slab per particle), all on 2 ranks, 0.08 s after the jump of the orifice to
+# VINJ m/s (default 10; at 3 m/s neither model forms a bubble larger than three cells,
+# doc/validation/dem.md); then
 # bench/sdph_vs_dem.py prints per run the wall time and CPU time on 2 ranks, grain- or
 # particle-steps per second, D_e(t) at the thermo samples, the detachment, the bed pressure
 # drop before the jump, max |D_e - D_e(DEM)| over the growth and the cost ratio DEM/SDPH,
 # and plots D_e(t) of all runs (bench/sdph_vs_dem.png, copied to doc/validation/figures).
 #   bench/sdph_vs_dem.sh [lmp] ; PPC="1 2 3 4" TEND=0.08 OUT=dir NP=2 override;
-#   REUSE=1 keeps the runs of OUT whose log is complete (the DEM run takes 20-40 minutes
-#   here).  SDPH settles for SDPH_SETTLE (0.1 s: the pseudo-fluid bed rings at its sound
+#   REUSE=1 keeps the runs of OUT whose log is complete, whatever their VINJ (the DEM run
+#   took 45 minutes here, at about a quarter of each core).  SDPH settles for SDPH_SETTLE (0.1 s: the pseudo-fluid bed rings at its sound
 #   speed for that long, tests/lammps/test_jet_bed.cpp), DEM for DEM_SETTLE (0.05 s); both
 #   series count time from the jump.  VTK=1 writes the gas grids (DEM every 0.02 s, SDPH every 0.01 s) for porosity maps.
 set -e
@@ -18,6 +20,7 @@ lmp=${1:-$here/build/lmp}
 PPC=${PPC:-"1 2 3 4"}
 TEND=${TEND:-0.08}
 NP=${NP:-2}
+VINJ=${VINJ:-10}
 DEM_SETTLE=${DEM_SETTLE:-0.05}
 SDPH_SETTLE=${SDPH_SETTLE:-0.1}
 OUT=${OUT:-${TMPDIR:-/tmp}/sdph_vs_dem_bench}
@@ -35,7 +38,7 @@ run() {    # run LOG INPUT VARS...
   log=$1 input=$2
   shift 2
   mpirun --allow-run-as-root --oversubscribe -np "$NP" "$lmp" -in "$input" "$@" \
-    -var pot "$here/potentials" -var tend "$TEND" -log "$log" -screen none
+    -var pot "$here/potentials" -var tend "$TEND" -var vinj "$VINJ" -log "$log" -screen none
 }
 vtk_dem=0 vtk_sdph=0
 [ "${VTK:-0}" = 1 ] && vtk_dem=2500

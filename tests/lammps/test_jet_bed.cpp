@@ -20,7 +20,7 @@ using namespace sdph_test;
 namespace {
 
 constexpr double kWidth = 0.03, kOrifice = 0.01;    // m
-constexpr double kUmf = 0.54, kVinj = 3.0;          // m/s, jet_bed.in and the inputs' default
+constexpr double kUmf = 0.54, kVinj = 10.0;         // m/s, jet_bed.in and the inputs' default
 constexpr double kRhoGas = 1.225;                   // fix fvm/gas default rho/g
 
 double equal(LAMMPS_NS::LAMMPS *lmp, const std::string &formula)
