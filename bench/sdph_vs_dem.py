@@ -22,8 +22,10 @@ def read_log(path):
         sections[name] = sections.get(name, 0.0) + float(avg)
     before = re.search(r"^JETBED \S+ before jump: dp ([\d.eE+-]+) Pa carried/weight ([\d.eE+-]+)", text, re.M)
     head = re.search(r"^JETBED model .*$", text, re.M).group(0)
-    return {"loops": loops, "cpu": cpu, "dp": float(before.group(1)),
-            "carried": float(before.group(2)), "head": head, "sections": sections}
+    # a run stopped before the jump's print (or its log not flushed) has no such line
+    dp, carried = (float(before.group(1)), float(before.group(2))) if before else (np.nan, np.nan)
+    return {"loops": loops, "cpu": cpu, "dp": dp, "carried": carried, "head": head,
+            "sections": sections}
 
 
 def read_series(path):
