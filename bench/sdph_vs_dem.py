@@ -131,7 +131,7 @@ def main():
     for c, e, g in curve:
         ax2.annotate(f"{g:.0f} grains/particle", (c, max(e, 1e-4) * 1000), fontsize=7)
     ax2.axvline(wall_s, color="k", ls="--", label=f"CFD-DEM: {wall_s:.0f} s per simulated s")
-    ax2.set_xlabel("wall seconds per simulated second (2 ranks)")
+    ax2.set_xlabel("wall seconds per simulated second (each run on its ranks, see the table)")
     ax2.set_ylabel("max |D_e - D_e(DEM)| over the growth (mm)")
     ax2.legend(fontsize=8)
     fig.tight_layout()
