@@ -43,6 +43,7 @@
 
 #include "fvm_mpi_exchange.h"
 #include "sdph_drag.h"
+#include "sdph_fvm_cell_scalar.h"
 #include "sdph_fvm_energy.h"
 #include "sdph_fvm_kepsilon.h"
 #include "sdph_fvm_solver.h"
@@ -1067,14 +1068,7 @@ void FixFVMGas::advance_gas()
     const sdph::fvm::EnergyReport er = energy_eq->step(dt_gas);
     record.heat_boundary += er.boundary_heat;
     last_substeps = er.substeps;
-    int bad = 0;
-    for (int k = 0; k < b.n[2]; k++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++)
-          if (!std::isfinite(energy_eq->T[b.idx(i, j, k)])) bad = 1;
-    if (exchange->max(bad) > 0)
-      error->all(FLERR, "fix fvm/gas: non-finite gas temperature after the energy step at step {}",
-                 step);
+    require_finite_cells(energy_eq->T, "gas temperature after the energy step");
   }
   if (turbulence) advance_turbulence(dt_gas);
   if (species_eq) advance_species(dt_gas);
@@ -1301,6 +1295,18 @@ void FixFVMGas::check_finite(const char *where)
                record.last_res_c);
 }
 
+// A cell field of the energy or species step (T, Y) must be finite on every owned cell of
+// every rank; `what` names the field and the step in the error.
+void FixFVMGas::require_finite_cells(const std::vector<double> &field, const char *what)
+{
+  int bad = 0;
+  sdph::fvm::for_each_owned_cell(solver->block, [&](std::size_t q) {
+    if (!std::isfinite(field[q])) bad = 1;
+  });
+  if (exchange->max(bad) > 0)
+    error->all(FLERR, "fix fvm/gas: non-finite {} at step {}", what, update->ntimestep);
+}
+
 /* ----------------------------------------------------------------------
    output: thermo, restart, memory
 ------------------------------------------------------------------------- */
@@ -1472,20 +1478,11 @@ double FixFVMGas::species_vector(int n)
 // entered the continuity as its mass source.
 void FixFVMGas::advance_species(double dt_gas)
 {
-  const Block &b = solver->block;
   const sdph::fvm::SpeciesReport sr = species_eq->step(dt_gas);
   record.vapour_in_total += sr.inflow;
   record.vapour_out_total += sr.outflow;
   record.vapour_deposited_total += sr.deposited;
-  int bad = 0;
-  for (int k = 0; k < b.n[2]; k++)
-    for (int j = 0; j < b.n[1]; j++)
-      for (int i = 0; i < b.n[0]; i++)
-        if (!std::isfinite(species_eq->Y[b.idx(i, j, k)])) bad = 1;
-  if (exchange->max(bad) > 0)
-    error->all(FLERR,
-               "fix fvm/gas: non-finite vapour mass fraction after the species step at step {}",
-               update->ntimestep);
+  require_finite_cells(species_eq->Y, "vapour mass fraction after the species step");
 }
 
 void FixFVMGas::write_restart(FILE *fp)

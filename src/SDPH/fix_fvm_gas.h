@@ -219,6 +219,7 @@ class FixFVMGas : public Fix {
   void check_vtk_directory() const;
   void check_particle_temperatures() const;
   void check_finite(const char *where);
+  void require_finite_cells(const std::vector<double> &field, const char *what);
   double energy_vector(int n);
   double species_vector(int n);
 };
