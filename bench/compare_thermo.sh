@@ -34,50 +34,9 @@ base=${1:-5db4c4f}
 JOBS=${JOBS:-2}
 SCENES=${SCENES:-"bubble-np1 bubble-np2 hot"}
 VARS=${VARS:-}
-export CCACHE_NOHASHDIR=1
-
-base_sha=$(git -C "$here" rev-parse --verify "$base^{commit}")
-BASE_DIR=${BASE_DIR:-${TMPDIR:-/tmp}/sdph-baseline-${base_sha:0:12}}
-mpi=(mpirun -np 2 --oversubscribe)
-if [ "$(id -u)" = 0 ]; then
-  mpi+=(--allow-run-as-root)
-  export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-fi
-
-# --- the two binaries ------------------------------------------------------------------
-if [ ! -e "$BASE_DIR/.git" ]; then
-  echo "compare_thermo: git worktree of $base_sha at $BASE_DIR"
-  git -C "$here" worktree add --detach "$BASE_DIR" "$base_sha" >/dev/null
-fi
-have=$(git -C "$BASE_DIR" rev-parse HEAD)
-if [ "$have" != "$base_sha" ]; then
-  echo "compare_thermo: $BASE_DIR is at $have, not $base_sha (set BASE_DIR)" >&2
-  exit 2
-fi
-build_tree() { # checkout [configure args]: configure once, then build only lmp
-  local tree=$1
-  shift
-  if [ -f "$tree/build/CMakeCache.txt" ]; then
-    CCACHE_BASEDIR="$tree" cmake --build "$tree/build" --target lmp -j "$JOBS" >/dev/null
-  elif [ $# -gt 0 ]; then
-    CCACHE_BASEDIR="$tree" cmake -S "$tree" -B "$tree/build" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
-    CCACHE_BASEDIR="$tree" cmake --build "$tree/build" --target lmp -j "$JOBS" >/dev/null
-  else
-    (cd "$tree" && CCACHE_BASEDIR="$tree" JOBS=$JOBS tools/bootstrap build)
-  fi
-}
-if [ ! -x "$BASE_DIR/build/lmp" ]; then
-  echo "compare_thermo: building the baseline's lmp in $BASE_DIR/build"
-  build_tree "$BASE_DIR" -DSDPH_ENABLE_TESTS=OFF
-fi
-base_lmp=$BASE_DIR/build/lmp
-CURRENT=$(cd "${CURRENT:-$here}" && pwd)
-if [ -n "${LMP:-}" ]; then
-  cur_lmp=$LMP
-else
-  [ "${BUILD_CURRENT:-1}" = 1 ] && build_tree "$CURRENT"
-  cur_lmp=$CURRENT/build/lmp
-fi
+tag=compare_thermo
+# shellcheck source=bench/baseline_tree.sh
+. "$here/bench/baseline_tree.sh"
 
 # --- runs ------------------------------------------------------------------------------
 short=()

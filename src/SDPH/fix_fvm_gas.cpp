@@ -81,7 +81,8 @@ constexpr double kStandardAtmosphere = 101325.0;    // Pa
 struct FixFVMGas::ParticleCoupling {
   int i;
   double vs;          // solids volume (per unit depth in 2-D)
-  double k;           // drag coefficient after partial elimination [kg/s]
+  double kfull;       // drag coefficient K of the particle [kg/s]
+  double k;           // K after partial elimination over the particle step [kg/s]
   double beta;        // beta_gs at the particle [kg/m3/s]
   double vstar[3];    // velocity predicted without drag
   // gas state at the particle, for the drag and the heat exchange
@@ -192,8 +193,12 @@ void FixFVMGas::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int i = 0; i < nth; i++) m += static_cast<int>(extra[nlocal][m]);
+  // a file of an earlier version holds fewer columns (no stored coupling state: the atom
+  // gets one on its next step)
+  const int ncolumns = std::min(static_cast<int>(extra[nlocal][m]) - 1, static_cast<int>(kStored));
   m++;
-  for (int k = 0; k < kStored; k++) stored[nlocal][k] = extra[nlocal][m++];
+  for (int k = 0; k < ncolumns; k++) stored[nlocal][k] = extra[nlocal][m++];
+  for (int k = ncolumns; k < kStored; k++) stored[nlocal][k] = 0.0;
 }
 
 int FixFVMGas::size_restart(int)
@@ -816,24 +821,28 @@ void FixFVMGas::couple(bool allow_solve)
   const bool use_old = !gas_step && record.have_state && record.last_gas_step == step;
   const AtomArrays a = atom_arrays();
 
-  // 1. particles -> grid: stencils, solids volumes, the gas fraction of the cells
-  const std::size_t npc = make_stencils(a);
-  deposit_gas_fraction(npc);
-  // 2. the gas state at the particles and their drag, partially eliminated over the
-  //    particle step (PHYSICS.md section 5), handed to the gas on gas steps
-  interpolate_gas_state(npc, use_old ? solver->u_old : solver->u, a);
-  compute_drag(npc, a);
-  if (gas_step && set.two_way) deposit_drag(npc);
-  // 2b. gas-solids heat (energy yes, PHYSICS.md section 6)
-  if (energy_eq) exchange_heat(npc, allow_solve, a);
-  // 3. the gas step with those sources (the vapour's momentum is handed over with the drag)
-  if (gas_step) {
-    advance_gas();
-    for (std::size_t n = 0; n < npc; n++)
-      for (int d = 0; d < 3; d++) stored[pcs[n].i][kVapourMomentumX + d] = 0.0;
+  if (couple_between_gas_steps(allow_solve, gas_step)) {
+    apply_stored_coupling(a);
+  } else {
+    // 1. particles -> grid: stencils, solids volumes, the gas fraction of the cells
+    const std::size_t npc = make_stencils(a);
+    deposit_gas_fraction(npc);
+    // 2. the gas state at the particles and their drag, partially eliminated over the
+    //    particle step (PHYSICS.md section 5), handed to the gas on gas steps
+    interpolate_gas_state(npc, use_old ? solver->u_old : solver->u, a);
+    compute_drag(npc, a);
+    if (gas_step && set.two_way) deposit_drag(npc);
+    // 2b. gas-solids heat (energy yes, PHYSICS.md section 6)
+    if (energy_eq) exchange_heat(npc, allow_solve, a);
+    // 3. the gas step with those sources (the vapour's momentum is handed over with the drag)
+    if (gas_step) {
+      advance_gas();
+      for (std::size_t n = 0; n < npc; n++)
+        for (int d = 0; d < 3; d++) stored[pcs[n].i][kVapourMomentumX + d] = 0.0;
+    }
+    // 4. grid -> particles: drag, pressure-gradient force, phi_gs and heat
+    apply_to_particles(npc, allow_solve, a);
   }
-  // 4. grid -> particles: drag, pressure-gradient force, phi_gs and heat
-  apply_to_particles(npc, allow_solve, a);
   record.last_force_step = step;
   record.natoms_at_force = atom->natoms;
 
@@ -845,9 +854,63 @@ void FixFVMGas::couple(bool allow_solve)
   }
 }
 
-// The stencils and solids volume of each coupled particle, deposited as the solids volume
-// fraction of the cells.  The buffer pcs only grows: its first npc entries are this pass's.
-std::size_t FixFVMGas::make_stencils(const AtomArrays &a)
+// Between gas steps (every N > 1) the gas is frozen, and so is what a particle sees of it:
+// the gas velocity, pressure gradient, drag coefficient K and beta at the particle are those
+// of the last gas step (the coupling interval of CFD-DEM couplings).  Only the predicted
+// velocity v* is the step's, so the drag stays implicit (partially eliminated, PHYSICS.md
+// section 5).  This skips the stencils, interpolations and drag closures of N-1 of every N
+// steps (bench/README.md "Speed").  With energy yes every step is a full coupling: the heat
+// exchange's trapezoidal rule takes the particle temperature of each step.
+bool FixFVMGas::couple_between_gas_steps(bool allow_solve, bool gas_step) const
+{
+  return allow_solve && !gas_step && set.nevery > 1 && !energy_eq;
+}
+
+// The coupling force of a step between gas steps from each atom's stored coupling state; an
+// atom without one (added since the last gas step, or read from a restart file) gets it from
+// the frozen gas fields, as on a gas step.
+void FixFVMGas::apply_stored_coupling(const AtomArrays &a)
+{
+  const int dim = domain->dimension;
+  const double dt = update->dt;
+  double fsum[3] = {0.0, 0.0, 0.0};
+  for (int i = 0; i < atom->nlocal; i++) {
+    if (!(a.mask[i] & groupbit)) continue;
+    double *st = stored[i];
+    if (st[kHaveCouplingState] == 0.0) continue;
+    const double k = sdph::partially_eliminated_drag(st[kDrag], dt, a.rmass[i]);
+    for (int d = 0; d < dim; d++) {
+      const double vstar = sdph::predicted_velocity(a.v[i][d], a.f[i][d], a.rmass[i], dt);
+      const double fd = sdph::coupling_force(k, st[kGasVelocityX + d], vstar, st[kSolidsVolume],
+                                             st[kPressureGradientX + d]);
+      if (!std::isfinite(fd))
+        error->one(FLERR, "fix fvm/gas: non-finite coupling force on atom {} at step {}",
+                   atom->tag[i], update->ntimestep);
+      a.f[i][d] += fd;
+      fsum[d] += fd;
+      st[kForceX + d] = fd;
+    }
+    st[kThetaSource] = 0.0;
+    if (!a.is_dem(i)) {
+      st[kThetaSource] = sdph::drag_fluctuation_theta_rate(st[kBeta], a.theta[i], atom->rho[i]);
+      a.dtheta[i] += st[kThetaSource];
+    }
+  }
+  const std::size_t npc = make_stencils(a, true);
+  if (npc == 0) {
+    record_coupling_force(fsum);
+    return;
+  }
+  interpolate_gas_state(npc, solver->u, a);
+  compute_drag(npc, a);
+  apply_to_particles(npc, true, a);    // records the force of these atoms: add the others'
+  for (int d = 0; d < 3; d++) coupling_partial[d] += fsum[d];
+}
+
+// The stencils and solids volume of each coupled particle (only_without_state: of those
+// without a stored coupling state), deposited as the solids volume fraction of the cells.
+// The buffer pcs only grows: its first npc entries are this pass's.
+std::size_t FixFVMGas::make_stencils(const AtomArrays &a, bool only_without_state)
 {
   const int nlocal = atom->nlocal;
   if (pcs.size() < static_cast<std::size_t>(nlocal)) {
@@ -860,6 +923,7 @@ std::size_t FixFVMGas::make_stencils(const AtomArrays &a)
   std::fill(cell_solids.begin(), cell_solids.end(), 0.0);
   for (int i = 0; i < nlocal; i++) {
     if (!(a.mask[i] & groupbit)) continue;
+    if (only_without_state && stored[i][kHaveCouplingState] != 0.0) continue;
     ParticleCoupling &pc = pcs[npc++];
     pc.i = i;
     if (!sdph::fvm::make_particle_stencils(*solver, a.x[i], set.kernel, pc.st, pcs_generic[npc - 1],
@@ -934,9 +998,9 @@ void FixFVMGas::compute_drag(std::size_t npc, const AtomArrays &a)
   for (std::size_t n = 0; n < npc; n++) {
     ParticleCoupling &pc = pcs[n];
     const int i = pc.i;
-    const double kfull =
+    pc.kfull =
         sdph::particle_drag_coefficient(pc.beta, pc.vs, sdph::particle_solids_fraction(pc.alpha_g));
-    pc.k = sdph::partially_eliminated_drag(kfull, dt, a.rmass[i]);
+    pc.k = sdph::partially_eliminated_drag(pc.kfull, dt, a.rmass[i]);
     for (int d = 0; d < dim; d++)
       pc.vstar[d] = sdph::predicted_velocity(a.v[i][d], a.f[i][d], a.rmass[i], dt);
   }
@@ -1111,8 +1175,16 @@ void FixFVMGas::apply_to_particles(std::size_t npc, bool allow_solve, const Atom
       a.f[i][d] += fd;
       fsum[d] += fd;
       stored[i][kForceX + d] = fd;
+      stored[i][kGasVelocityX + d] = ug[d];
+      stored[i][kPressureGradientX + d] = gradp[d];
     }
-    for (int d = dim; d < 3; d++) stored[i][kForceX + d] = 0.0;
+    for (int d = dim; d < 3; d++)
+      stored[i][kForceX + d] = stored[i][kGasVelocityX + d] = stored[i][kPressureGradientX + d] =
+          0.0;
+    stored[i][kDrag] = pc.kfull;
+    stored[i][kBeta] = pc.beta;
+    stored[i][kSolidsVolume] = pc.vs;
+    stored[i][kHaveCouplingState] = 1.0;
     stored[i][kThetaSource] = 0.0;
     if (!a.is_dem(i)) {
       stored[i][kThetaSource] =

@@ -152,6 +152,19 @@ class FixFVMGas : public Fix {
     kVapourMomentumZ,
     kLatentHeld,
     kClips,
+    // the coupling state of the last gas step (every N > 1, energy no: the particles' drag
+    // between gas steps, see `couple_between_gas_steps`), and whether it is set (0: the atom
+    // is new since, or came from a restart file of an earlier version)
+    kGasVelocityX,
+    kGasVelocityY,
+    kGasVelocityZ,
+    kPressureGradientX,
+    kPressureGradientY,
+    kPressureGradientZ,
+    kDrag,
+    kBeta,
+    kSolidsVolume,
+    kHaveCouplingState,
     kStored
   };
   double **stored = nullptr;
@@ -189,7 +202,9 @@ class FixFVMGas : public Fix {
 
   // the steps of a coupling pass (couple)
   void couple(bool allow_solve);
-  std::size_t make_stencils(const AtomArrays &a);
+  bool couple_between_gas_steps(bool allow_solve, bool gas_step) const;
+  void apply_stored_coupling(const AtomArrays &a);
+  std::size_t make_stencils(const AtomArrays &a, bool only_without_state = false);
   void deposit_gas_fraction(std::size_t npc);
   void interpolate_gas_state(std::size_t npc, const sdph::fvm::FaceFields &u_gas,
                              const AtomArrays &a);

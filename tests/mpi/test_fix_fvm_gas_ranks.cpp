@@ -86,7 +86,8 @@ void compare(const std::string &name, const std::string &procs, double tol_v, do
   EXPECT_LT(worst_x, tol_v * 0.24) << "largest position difference (m, the box height 0.24 m)";
   // compute_vector is collective: every rank asks
   std::vector<int> elements = {0, 1, 2, 7, 9, 10};
-  if (!gas_extra.empty()) elements.insert(elements.end(), {26, 27});    // TKE, max mu_t/mu_g
+  if (gas_extra.find("turbulence") != std::string::npos)
+    elements.insert(elements.end(), {26, 27});    // TKE, max mu_t/mu_g
   for (int i : elements) {
     const double a = fix_vector(serial.get(), i), b = fix_vector(parallel.get(), i);
     worst_vector = std::max(worst_vector, std::fabs(b - a) / std::max(std::fabs(a), 1e-9));
@@ -149,6 +150,19 @@ TEST(FixFvmGasRanks, KEpsilonSplitAndBalancedMatchesOneRank)
           "variable w atom 1+3*(step>25)*(x>0.06)\n"
           "fix bal all balance 10 1.0 shift x 10 1.0 weight var w\n",
           "turbulence kepsilon turbulence/inlet 0.1 0.02");
+}
+
+// every 4: between gas steps each atom's force comes from the coupling state it stores (the
+// gas velocity, grad P, K and beta of the last gas step), which moves with the atom when it
+// changes rank (fix balance moves the cut between gas steps: steps 10 and 30 are not gas
+// steps) and is kept across the split run (the second run starts at step 10, mid-interval).
+TEST(FixFvmGasRanks, EveryFourStoredCouplingSplitAndBalancedMatchesOneRank)
+{
+  // measured: velocities 7.6e-14, positions 4.2e-17 m, fix outputs 6.1e-11
+  compare("every4", "processors 2 1 1\n", 2e-12, 1e-9, "balance 1.0 x 0.3\n",
+          "variable w atom 1+3*(step>25)*(x>0.06)\n"
+          "fix bal all balance 10 1.0 shift x 10 1.0 weight var w\n",
+          "every 4");
 }
 
 // A cut that would leave a rank fewer cells than the ghost width stops the run with an error
