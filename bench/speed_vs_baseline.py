@@ -63,28 +63,47 @@ for side in ("base", "current"):
     r = [wall(run_dir("bubble", side, 1, k)) / wall(run_dir("bubble", side, 2, k)) for k in range(1, pairs + 1)]
     print(f"bubble res 1, {side}: 1 -> 2 ranks speed-up {spread(r)}")
 
-# D_e(t) of every current run against the baseline's 1-rank run of the same round
+def interpolate(rows, t):
+    """D_e of a series at time t, linear between its samples."""
+    for (t0, d0, *_), (t1, d1, *_) in zip(rows, rows[1:]):
+        if t0 <= t <= t1:
+            return d0 + (d1 - d0) * (t - t0) / (t1 - t0) if t1 > t0 else d1
+    return None
+
+
+def detachment(rows):
+    return next((td for t, de, det, td in rows if det > 0), -1.0)
+
+
+def spacing(rows):
+    return max(b[0] - a[0] for a, b in zip(rows, rows[1:]))
+
+
+# D_e(t) of every run against the baseline's 1-rank run of the same round, at the run's own
+# thermo samples (an adaptive timestep puts them off the baseline's: its series is interpolated)
 for np in (1, 2):
     worst, samples, lines = 0.0, 0, []
     for k in range(1, pairs + 1):
-        ref = {round(t, 6): (de, det, td) for t, de, det, td in series(run_dir("bubble", "base", 1, k))}
+        ref = series(run_dir("bubble", "base", 1, k))
         for side in ("base", "current"):
             if side == "base" and np == 1:
                 continue
             rows = series(run_dir("bubble", side, np, k))
-            n = 0
             for t, de, det, td in rows:
-                key = round(t, 6)
-                if key in ref and 0.05 - 1e-9 <= t <= 0.30 + 1e-9:
-                    worst = max(worst, abs(de - ref[key][0]))
-                    n += 1
-            samples += n
-            tdet = next((td for t, de, det, td in rows if det > 0), -1)
-            tdet_ref = next((v[2] for key, v in sorted(ref.items()) if v[1] > 0), -1)
-            lines.append(f"{side} np{np} round {k}: detached at {tdet:g} s (baseline np1 {tdet_ref:g} s)")
+                if 0.05 - 1e-9 <= t <= 0.30 + 1e-9:
+                    de_ref = interpolate(ref, t)
+                    if de_ref is not None:
+                        worst = max(worst, abs(de - de_ref))
+                        samples += 1
+            tdet, tdet_ref = detachment(rows), detachment(ref)
+            sample = max(spacing(rows), spacing(ref))
+            within = "within" if abs(tdet - tdet_ref) <= sample + 1e-9 else "NOT within"
+            lines.append(f"{side} np{np} round {k}: detached at {tdet:.4g} s (baseline np1 {tdet_ref:.4g} s, "
+                         f"{within} one sample of {sample:.4g} s)")
     if samples == 0:
-        sys.exit(f"no common D_e samples in 0.05-0.30 s for {np} rank(s)")
-    print(f"D_e, {np} rank(s): max |D_e - D_e(baseline, 1 rank)| over 0.05-0.30 s = {1000 * worst:.2f} mm ({samples} samples); " + "; ".join(lines))
+        sys.exit(f"no D_e samples in 0.05-0.30 s for {np} rank(s)")
+    print(f"D_e, {np} rank(s): max |D_e - D_e(baseline, 1 rank)| over 0.05-0.30 s = {1000 * worst:.2f} mm "
+          f"({samples} samples); " + "; ".join(lines))
 
 for np in (1, 2):
     for side in ("base", "current"):

@@ -13,7 +13,9 @@
 #   bench/speed_vs_baseline.sh [BASE]      BASE = baseline commit (default 5db4c4f)
 #
 # Environment: PAIRS (rounds, default 3), STEPS3D (steps of the 3-D bed, default 300),
-# VARS (-var options for the current binary's bubble runs, e.g. "-var gasevery 1"),
+# VARS (-var options for the current binary's bubble runs; default "-var dtadapt 0.8 -var
+# gasevery 2 -var thermo 80"; VARS=" " runs bed.in's defaults), GASEVERY3D (the 3-D bed's
+# gas interval for the current binary, default 2),
 # BASE_VARS (the same for the baseline's), OUT (folder of the runs, default a new
 # ${TMPDIR:-/tmp}/sdph_speed.XXXX; REUSE=1 keeps its complete runs), JOBS (build jobs),
 # BASE_DIR / CURRENT / LMP / BUILD_CURRENT as in bench/compare_thermo.sh.
@@ -23,7 +25,10 @@ base=${1:-5db4c4f}
 JOBS=${JOBS:-2}
 PAIRS=${PAIRS:-3}
 STEPS3D=${STEPS3D:-300}
-VARS=${VARS:-}
+# the current tree's fast settings of the scene (bench/README.md "Speed against the baseline"):
+# the timestep follows 0.8 of the pair's limit, the gas every 2 steps, thermo (the D_e samples)
+# about every 0.01 s as the baseline's
+VARS=${VARS:--var dtadapt 0.8 -var gasevery 2 -var thermo 80}
 BASE_VARS=${BASE_VARS:-}
 tag=speed_vs_baseline
 # shellcheck source=bench/baseline_tree.sh
@@ -47,10 +52,7 @@ run() { # scene side ranks round: one run in OUT/scene.side.npN.round, its wall 
     cp "$here/bench/bed3d.in" "$dir/"
     vars="-var steps $STEPS3D"
     if [ "$side" = base ]; then vars+=" -var rhokw rho_s"; fi
-    # the 3-D bed with the gas step of the current tree's bubble scene
-    if [ "$side" = current ]; then
-      vars+=" -var gasevery $(awk '$1 == "variable" && $2 == "gasevery" {print $4}' "$CURRENT/examples/bubble-orifice/bed.in")"
-    fi
+    if [ "$side" = current ]; then vars+=" -var gasevery ${GASEVERY3D:-2}"; fi
   fi
   local start end
   start=$(date +%s.%N)

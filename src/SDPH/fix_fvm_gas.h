@@ -82,6 +82,8 @@ class FixFVMGas : public Fix {
 
   // Read access to the gas solver (grid block and fields), for compute fvm/bubble.
   const sdph::fvm::GasSolver *gas_solver() const { return solver.get(); }
+  // The gas is solved every this many steps.
+  int gas_every() const { return set.nevery; }
   // The gas energy equation (energy yes; nullptr otherwise).
   const sdph::fvm::GasEnergy *gas_energy() const { return energy_eq.get(); }
   // The vapour transport (species; nullptr otherwise).

@@ -28,6 +28,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "fmt/format.h"
+#include "output.h"
 #include "utils.h"
 
 #if SDPH_LAMMPS_MODERN_API
@@ -94,6 +95,13 @@ namespace compat {
     return atom->types_style == Atom::LABELS;
   }
 
+  // outputs whose next step depends on the timestep (dump every/time, thermo): after a
+  // change of update->dt, as fix dt/reset does
+  inline void reset_output_dt(Output *output)
+  {
+    output->reset_dt();
+  }
+
 #else
 
   using FieldList = char *;
@@ -133,6 +141,9 @@ namespace compat {
   {
     return fmt::format("{} {} STORE global {} {}", id, group, nrow, ncol);
   }
+
+  // LAMMPS 29Sep2021 has no time-based outputs to reschedule
+  inline void reset_output_dt(Output *) {}
 
   // LAMMPS 29Sep2021 has no type labels
   inline bool uses_type_labels(Atom *)

@@ -1,6 +1,7 @@
 // Time-step limit book-keeping; see sdph_time_step.h.
 #include "sdph_time_step.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace sdph {
@@ -32,6 +33,11 @@ void TimeStepTally::clear()
   over = checked = 0;
   smallest_step = -1;
   smallest = std::numeric_limits<double>::infinity();
+}
+
+double adaptive_time_step(double smallest_limit, double fraction, double dt_max)
+{
+  return std::min(dt_max, fraction * smallest_limit);
 }
 
 }    // namespace sdph

@@ -25,4 +25,8 @@ class TimeStepTally {
   double smallest = std::numeric_limits<double>::infinity();
 };
 
+// The timestep of an adaptive run (fix sdph/dt): `fraction` of the smallest stability limit
+// seen since the last reset, capped at dt_max (an infinite limit, no SDPH atom, gives dt_max).
+double adaptive_time_step(double smallest_limit, double fraction, double dt_max);
+
 }    // namespace sdph

@@ -80,29 +80,7 @@ class Column {
  public:
   Column() : lmp(make_lammps())
   {
-    commands(lmp.get(), R"(
-units si
-dimension 2
-atom_style sdph
-boundary p f p
-atom_modify map array
-lattice sq 0.0057 origin 0.5 0.5 0
-region box block 0 10 -4 60 -0.5 0.5
-create_box 2 box
-region bed block 0 10 0 35 -0.5 0.5
-region floor block 0 10 -4 0 -0.5 0.5
-create_atoms 1 region bed
-create_atoms 2 region floor
-group grains type 1
-group floor type 2
-variable m equal 0.55*3060*0.0057*0.0057
-set_sdph all mass ${m} rho $(0.55*3060) dmean 285e-6 dvar 0 theta 0 temp 293.15
-set_sdph all ngrain/mass 3060
-set_sdph floor rho $(0.59*3060)
-pair_style sdph/ktgf $(1.5*0.0057) kernel wendland
-)");
-    commands(lmp.get(),
-             "pair_coeff * * " + source_path("potentials/sdph_materials.sdph") + " case-A-285um");
+    commands(lmp.get(), case_a_column_scene());
     commands(lmp.get(), R"(
 neighbor 0.001 bin
 fix int grains sdph

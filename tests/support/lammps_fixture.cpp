@@ -205,4 +205,29 @@ AtomDifferences planar_atom_differences(const std::map<long, std::vector<double>
   return d;
 }
 
+std::string case_a_column_scene()
+{
+  return R"(
+units si
+dimension 2
+atom_style sdph
+boundary p f p
+atom_modify map array
+lattice sq 0.0057 origin 0.5 0.5 0
+region box block 0 10 -4 60 -0.5 0.5
+create_box 2 box
+region bed block 0 10 0 35 -0.5 0.5
+region floor block 0 10 -4 0 -0.5 0.5
+create_atoms 1 region bed
+create_atoms 2 region floor
+group grains type 1
+group floor type 2
+set_sdph all mass $(0.55*3060*0.0057*0.0057) rho $(0.55*3060) dmean 285e-6 dvar 0 theta 0 temp 293.15
+set_sdph all ngrain/mass 3060
+set_sdph floor rho $(0.59*3060)
+pair_style sdph/ktgf $(1.5*0.0057) kernel wendland
+pair_coeff * * )" +
+      source_path("potentials/sdph_materials.sdph") + " case-A-285um\n";
+}
+
 }    // namespace sdph_test

@@ -71,6 +71,11 @@ std::string scene_data_file(const std::string &name, const std::string &build,
 std::pair<Lammps, Lammps> serial_and_parallel(const std::string &serial_script,
                                               const std::string &parallel_script);
 
+// The paper's case-A fluidisation column (2-D): 10 x 35 SDPH particles (group grains, type
+// 1) on four rows of fixed floor particles (group floor, type 2), spacing 5.7 mm, alpha_s 0.55,
+// pair sdph/ktgf (h 1.5 spacings, Wendland) with the case-A material; no fixes.
+std::string case_a_column_scene();
+
 // Rank and size of MPI_COMM_WORLD.
 int world_rank();
 int world_size();

@@ -2,11 +2,13 @@
 // evaluation of the printed formulas for alpha = 0.4, alpha_max = 0.63, rho_s = 3060,
 // e = 0.9, d = 285 um, Theta = 0.01: the paper's case-A grains).
 #include "sdph_ktgf.h"
+#include "sdph_time_step.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace sdph;
 
@@ -213,4 +215,20 @@ TEST(KTGF, HaffTimeAndTimeSteps)
   EXPECT_DOUBLE_EQ(sound_speed_time_step(0.01, 19.0, 1.0, 0.25), 0.25 * 0.01 / 20.0);
   EXPECT_TRUE(std::isinf(sound_speed_time_step(0.01, 0.0, 0.0, 0.25)));
   EXPECT_DOUBLE_EQ(diffusion_time_step(0.01, 2.0, 0.125), 0.125 * 1e-4 / 2.0);
+}
+
+// fix sdph/dt's timestep: the fraction of the smallest limit, capped; no limit gives the cap
+TEST(AdaptiveTimeStep, FractionOfTheLimitCappedAtDtMax)
+{
+  const double cases[][4] = {// limit, fraction, dt_max, expected
+                             {1.55e-4, 0.8, 1.5e-4, 1.24e-4},
+                             {3.0e-5, 0.8, 1.5e-4, 2.4e-5},
+                             {1.55e-4, 1.0, 1.0e-4, 1.0e-4},
+                             {std::numeric_limits<double>::infinity(), 0.5, 2e-4, 2e-4}};
+  int checked = 0;
+  for (const auto &c : cases) {
+    EXPECT_DOUBLE_EQ(sdph::adaptive_time_step(c[0], c[1], c[2]), c[3]) << "limit " << c[0];
+    checked++;
+  }
+  EXPECT_EQ(checked, 4);
 }

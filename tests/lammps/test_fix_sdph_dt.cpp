@@ -1,0 +1,132 @@
+// fix sdph/dt (issue 15): the timestep follows a fraction of pair sdph/ktgf's time-step limit,
+// changes only at the ends of intervals of N steps (so that fix fvm/gas's gas steps of every x dt
+// cover particle steps of one timestep), the gas's clock stays the particles' (the injected gas
+// equals the inlet flux times the elapsed time), and bad input stops with named errors.
+#include "lammps_fixture.h"
+
+#include "fix.h"
+#include "fix_fvm_gas.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace sdph_test;
+
+namespace {
+
+// the case-A column (test_fluidisation_curve.cpp's) with the gas at 0.12 m/s every 2 steps
+std::string column(const std::string &adapt)
+{
+  return case_a_column_scene() + R"(
+neighbor 0.001 bin
+fix int grains sdph
+fix base floor sdph move no
+fix g grains gravity 9.81 vector 0 -1 0
+fix gas grains fvm/gas size 0.0114 0.0114 every 2 rho/s 3060 gravity 0 -9.81 0 bc ylo inlet 0.12 bc yhi outlet 0 floor 0
+fix 2d all enforce2d
+thermo 0
+timestep 5e-5
+)" + adapt;
+}
+
+double fix_value(LAMMPS_NS::LAMMPS *lmp, const std::string &id, int n)
+{
+  auto *fix = lmp->modify->fix[lmp->modify->find_fix(id)];
+  return n < 0 ? fix->compute_scalar() : fix->compute_vector(n);
+}
+
+}    // namespace
+
+// Over 40 intervals of 4 steps (one run) the timestep is, interval by interval, 0.8 of the
+// smallest limit of the interval before (capped at 1.2e-4 s), set only on multiples of 4, and
+// the simulated time is the sum of the steps.  The gas injected through the inlet (0.12 m/s over
+// the 0.057 m width, rho_g 1.225) equals the flux times the gas steps' time, which is that sum
+// shifted by one step: each gas step of 2 dt covers two particle steps of one timestep.  A fix print defined before fix sdph/dt records each step's
+// timestep and the pair's limit of its force computation before the reset.  Measured: the
+// timestep went from 5e-5 to 1.2e-4 s (the cap) after the first interval and stayed there (the
+// column's limit 1.55e-4 s); the injected gas matched to 1.6e-15.
+TEST(FixSDPHDt, TimestepFollowsTheLimitBetweenGasSteps)
+{
+  const std::string file = scratch_dir("sdph_dt") + "/steps.txt";
+  auto lmp = make_lammps();
+  commands(lmp.get(),
+           column("variable dtnow equal dt\nvariable limit equal f_int[3]\n"
+                  "fix p all print 1 \"$(step) ${dtnow} ${limit}\" file " +
+                  file + " screen no\nfix adapt all sdph/dt 4 0.8 1.2e-4\nrun 160"));
+  std::FILE *in = std::fopen(file.c_str(), "r");
+  ASSERT_NE(in, nullptr);
+  char line[256];
+  std::vector<std::array<double, 3>> rows;    // step, dt of the step, limit
+  while (std::fgets(line, sizeof line, in)) {
+    std::array<double, 3> r{};
+    // the setup's line (step 0) is not a step
+    if (std::sscanf(line, "%lf %lf %lf", &r[0], &r[1], &r[2]) == 3 && r[0] > 0) rows.push_back(r);
+  }
+  std::fclose(in);
+  ASSERT_EQ(rows.size(), 160u);
+  double time = 0.0, smallest = INFINITY, expected = rows[0][1];
+  int checked = 0;
+  for (const auto &r : rows) {
+    const long step = std::lround(r[0]);
+    EXPECT_NEAR(r[1], expected, 1e-15) << "step " << step;
+    time += r[1];
+    smallest = std::fmin(smallest, r[2]);
+    if (step % 4 == 3) {    // the end of an interval: the next one's timestep
+      expected = std::fmin(1.2e-4, 0.8 * smallest);
+      smallest = INFINITY;
+      checked++;
+    }
+  }
+  const auto *u = lmp->update;
+  const double elapsed = u->atime + (u->ntimestep - u->atimestep) * u->dt;
+  const double injected = fix_value(lmp.get(), "gas", 1);
+  // the gas steps (steps 2, 4, ..., 160) each cover their own step and the next: from step 2
+  // to step 161, the particles' steps 1 to 160 shifted by one
+  const double gas_time = time - rows[0][1] + u->dt;
+  const double flux = 1.225 * 0.12 * 0.057;
+  std::printf("[ sdph/dt ] timestep %.4g s at the start, %.4g s now (limit %.4g s), %g changes; "
+              "time %.6g s (clock %.6g s); injected gas %.10g kg vs flux x time %.10g kg "
+              "(rel %.1e)\n",
+              rows[0][1], u->dt, rows.back()[2], fix_value(lmp.get(), "adapt", 1), time, elapsed,
+              injected, flux * gas_time, std::fabs(injected / (flux * gas_time) - 1.0));
+  EXPECT_EQ(checked, 40);
+  EXPECT_NEAR(elapsed, time, 1e-12 * time);
+  EXPECT_GT(time, 160 * 5.5e-5) << "the timestep never grew from its start 5e-5 s";
+  EXPECT_NEAR(injected, flux * gas_time, 1e-9 * flux * gas_time);
+  EXPECT_GE(fix_value(lmp.get(), "adapt", 1), 1.0);    // changes of this run
+}
+
+TEST(FixSDPHDt, BadInputGivesNamedErrors)
+{
+  auto error_of = [](const std::string &adapt) {
+    auto lmp = make_lammps();
+    return error_message([&] {
+      commands(lmp.get(), column(adapt));
+    });
+  };
+  auto has = [](const std::string &msg, const std::string &what) {
+    EXPECT_NE(msg.find(what), std::string::npos) << "expected: " << what << "\nmessage: " << msg;
+  };
+  has(error_of("fix adapt all sdph/dt 4 0.8"), "fix sdph/dt: needs N fraction dtmax");
+  has(error_of("fix adapt all sdph/dt 0 0.8 1e-4"), "fix sdph/dt: N must be >= 1");
+  has(error_of("fix adapt all sdph/dt 4 1.5 1e-4"), "fix sdph/dt: fraction must be in (0,1]");
+  has(error_of("fix adapt all sdph/dt 4 0.8 -1"), "fix sdph/dt: dtmax must be > 0");
+  has(error_of("fix adapt all sdph/dt 4 0.8 1e-4 dt/min 2e-4"),
+      "fix sdph/dt: dt/min must be in [0,dtmax)");
+  has(error_of("fix adapt all sdph/dt 4 0.8 1e-4 every 2"), "fix sdph/dt: unknown keyword every");
+  has(error_of("fix adapt all sdph/dt 3 0.8 1e-4\nrun 1"),
+      "fix sdph/dt: N 3 must be a multiple of fix fvm/gas gas's every 2");
+  // a limit below dt/min: the column's 1.55e-4 s limit against dt/min 0.9e-4 at fraction 0.5
+  has(error_of("fix adapt all sdph/dt 4 0.5 1e-4 dt/min 0.9e-4\nrun 8"),
+      "fix sdph/dt: the time-step limit of pair sdph/ktgf fell to");
+  has(error_of("pair_style zero 0.01\npair_coeff * *\nfix adapt all sdph/dt 4 0.8 1e-4\nrun 1"),
+      "fix sdph/dt: needs pair_style sdph/ktgf");
+}
