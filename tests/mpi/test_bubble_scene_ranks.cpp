@@ -24,13 +24,15 @@ using namespace sdph_test;
 
 namespace {
 
-void run_bed(LAMMPS_NS::LAMMPS *lmp, const std::string &procs, const std::string &series)
+void run_bed(LAMMPS_NS::LAMMPS *lmp, const std::string &procs, const std::string &series,
+             const std::string &vars)
 {
-  commands(lmp,
-           procs + "variable pot index " + source_path("potentials") +
-               "\nvariable res index 2\nvariable settle index 0.005\nvariable tend index "
-               "0.045\nvariable gastol index 1e-8\nvariable balance index 0\nvariable series index " +
-               series + "\n");
+  commands(
+      lmp,
+      procs + vars + "variable pot index " + source_path("potentials") +
+          "\nvariable res index 2\nvariable settle index 0.005\nvariable tend index "
+          "0.045\nvariable gastol index 1e-8\nvariable balance index 0\nvariable series index " +
+          series + "\n");
   lmp->input->file(source_path("examples/bubble-orifice/bed.in").c_str());
 }
 
@@ -50,14 +52,15 @@ std::map<std::string, double> observe(LAMMPS_NS::LAMMPS *lmp)
   return out;
 }
 
-void compare(const std::string &name, const std::string &procs)
+// `vars`: further variables of bed.in (variable NAME index VALUE lines)
+void compare(const std::string &name, const std::string &procs, const std::string &vars = "")
 {
   ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
   const std::string dir = scratch_dir("bubble_ranks_" + name);
   auto serial = make_lammps(MPI_COMM_SELF);
-  run_bed(serial.get(), "", dir + "/serial_rank" + std::to_string(world_rank()) + ".txt");
+  run_bed(serial.get(), "", dir + "/serial_rank" + std::to_string(world_rank()) + ".txt", vars);
   auto parallel = make_lammps(MPI_COMM_WORLD);
-  run_bed(parallel.get(), procs, dir + "/parallel.txt");
+  run_bed(parallel.get(), procs, dir + "/parallel.txt", vars);
   const auto one = observe(serial.get());
   const auto two = observe(parallel.get());
   for (const auto &[key, a] : one) {
@@ -77,4 +80,12 @@ void compare(const std::string &name, const std::string &procs)
 TEST(BubbleSceneRanks, SplitAcrossTheJetMatchesOneRank)
 {
   compare("x", "processors 2 1 1\n");
+}
+
+// fix sdph/dt (the timestep 0.8 of the pair's limit, reset every 2 steps with the gas every 2):
+// the limit is reduced over the ranks, so both runs take the same steps and end at the same time
+TEST(BubbleSceneRanks, AdaptiveTimestepSplitAcrossTheJetMatchesOneRank)
+{
+  compare("adaptive", "processors 2 1 1\n",
+          "variable dtadapt index 0.8\nvariable gasevery index 2\n");
 }
