@@ -59,6 +59,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 using namespace LAMMPS_NS;
@@ -164,6 +165,15 @@ sdph::RadialDistribution radial_distribution_named(const char *name, Error *erro
   if (!model)
     error->all(FLERR, "pair_style sdph/ktgf: g0 must be one of {}, not {}", models.names(), name);
   return model->closure;
+}
+
+// body(std::true_type) or body(std::false_type): a run-time flag as a template argument
+template <class Body> void with_flag(bool flag, Body &&body)
+{
+  if (flag)
+    body(std::true_type());
+  else
+    body(std::false_type());
 }
 
 bool yes_no(const char *value, const char *keyword, LAMMPS *lmp)
@@ -608,25 +618,38 @@ void PairSDPHKTGF::compute(int eflag, int vflag)
    pass 1: (grad v)_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij  (PHYSICS.md 2)
 ------------------------------------------------------------------------- */
 
+template <int DIM> PairSDPHKTGF::PassBuffers<DIM> &PairSDPHKTGF::buffers()
+{
+  if constexpr (DIM == 2)
+    return buffers_2d;
+  else
+    return buffers_3d;
+}
+
 template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pass(int newton_pair)
 {
   double **x = atom->x, **vest = atom->vest;
   double *rmass = atom->rmass, *rho = atom->rho;
   const int nlocal = atom->nlocal;
-  const int nzero = newton_pair ? nlocal + atom->nghost : nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int nzero = newton_pair ? nall : nlocal;
   const double cutsq_all = 4.0 * h * h;
   const sdph::GradientFactor<KERNEL> kernel_factor(h, DIM);
-  double **const grad = gradv;    // a local: not reloaded from `this` after every store
+  constexpr int NG = DIM * DIM;
 
-  // the components a 2-D pass never fills (z rows and columns) stay zero
-  for (int i = 0; i < nzero; i++)
-    for (int k = 0; k < 9; k++) grad[i][k] = 0.0;
-
-  // m / rho of every particle once, not one division per pair
-  const int nall = nlocal + atom->nghost;
-  particle_volume.resize(nall);
-  double *volume = particle_volume.data();
-  for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
+  // x, vest and m / rho (one division per particle, not per pair) side by side
+  PassBuffers<DIM> &buf = buffers<DIM>();
+  buf.gradient_sites.resize(nall);
+  GradientSite<DIM> *site = buf.gradient_sites.data();
+  for (int i = 0; i < nall; i++) {
+    for (int a = 0; a < DIM; a++) {
+      site[i].x[a] = x[i][a];
+      site[i].v[a] = vest[i][a];
+    }
+    site[i].volume = rmass[i] / rho[i];
+  }
+  buf.gradient_sums.assign(static_cast<size_t>(nzero) * NG, 0.0);
+  double *sums = buf.gradient_sums.data();
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -641,16 +664,16 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const double *xi = x[i], *vi = vest[i];
-    const double wmi = volume[i];
-    // i's sum in registers: gradv[j] may be written in between, so the compiler could not
-    // keep gradv[i] there itself
-    double gi[DIM * DIM];
-    for (int k = 0; k < DIM * DIM; k++) gi[k] = 0.0;
+    const GradientSite<DIM> si = site[i];
+    // i's sum in registers: the sums of j are written in between, so the compiler could not
+    // keep i's there itself
+    double gi[NG];
+    for (int k = 0; k < NG; k++) gi[k] = 0.0;
     for (int jj = 0; jj < jnum; jj++, k_pair++) {
       const int j = jlist[jj] & NEIGHMASK;
+      const GradientSite<DIM> &sj = site[j];
       double del[DIM];
-      for (int a = 0; a < DIM; a++) del[a] = xi[a] - x[j][a];
+      for (int a = 0; a < DIM; a++) del[a] = si.x[a] - sj.x[a];
       double rsq = del[0] * del[0];
       for (int a = 1; a < DIM; a++) rsq += del[a] * del[a];
       // the kernel factor is kept for the force pass (same list, same order)
@@ -658,20 +681,28 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
       factor[k_pair] = wf;
       if (wf == 0.0) continue;
       double dv[DIM];
-      for (int a = 0; a < DIM; a++) dv[a] = vest[j][a] - vi[a];
+      for (int a = 0; a < DIM; a++) dv[a] = sj.v[a] - si.v[a];
       // grad_i W_ij = del wf; the j side has (v_i - v_j) (x) grad_j W_ji = dv (x) del wf too
-      const double wi = volume[j] * wf, wj = wmi * wf;
+      const double wi = sj.volume * wf, wj = si.volume * wf;
       for (int a = 0; a < DIM; a++)
         for (int b = 0; b < DIM; b++) gi[DIM * a + b] += wi * dv[a] * del[b];
       if (newton_pair || j < nlocal) {
-        double *gj = grad[j];
+        double *gj = sums + static_cast<size_t>(j) * NG;
         for (int a = 0; a < DIM; a++)
-          for (int b = 0; b < DIM; b++) gj[3 * a + b] += wj * dv[a] * del[b];
+          for (int b = 0; b < DIM; b++) gj[DIM * a + b] += wj * dv[a] * del[b];
       }
     }
-    double *g = grad[i];
+    double *g = sums + static_cast<size_t>(i) * NG;
+    for (int k = 0; k < NG; k++) g[k] += gi[k];
+  }
+
+  // into the 3 x 3 rows; the components a 2-D pass never fills (z rows and columns) are 0
+  for (int i = 0; i < nzero; i++) {
+    double *G = gradv[i];
+    const double *g = sums + static_cast<size_t>(i) * NG;
+    for (int k = 0; k < 9; k++) G[k] = 0.0;
     for (int a = 0; a < DIM; a++)
-      for (int b = 0; b < DIM; b++) g[3 * a + b] += gi[DIM * a + b];
+      for (int b = 0; b < DIM; b++) G[3 * a + b] = g[DIM * a + b];
   }
 }
 
@@ -788,7 +819,37 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
    c_s dT_i       += (1/rho_i) div(k grad T)                    (Cleary-Monaghan)
 ------------------------------------------------------------------------- */
 
+bool PairSDPHKTGF::heat_flows() const
+{
+  if (!heat) return false;
+  bool conducting = false;
+  for (int t = 1; t <= atom->ntypes; t++) conducting = conducting || kappa_s[t] > 0.0;
+  if (!conducting) return false;
+  // (T_i - T_j) is exactly 0 for every pair when all T are equal (a NaN counts as unequal)
+  const double *temp = AtomVecSDPH::of(atom)->temp;
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 1; i < nall; i++)
+    if (!(temp[i] == temp[0])) return true;
+  return nall > 0 && !(temp[0] == temp[0]);
+}
+
+// The force pass compiled per dimension and with the heat fluxes, the stress work into Theta
+// and the energy/virial tally each on or off: the terms that are off are exact zeros (heat)
+// or not asked for, and leaving them out of the loop saves their loads and branches.
 template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
+{
+  with_flag(heat_flows(), [&](auto heat) {
+    with_flag(production, [&](auto work) {
+      with_flag(evflag != 0, [&](auto tally) {
+        force_pass_loop<DIM, decltype(heat)::value, decltype(work)::value, decltype(tally)::value>(
+            newton_pair);
+      });
+    });
+  });
+}
+
+template <int DIM, bool HEAT, bool WORK, bool TALLY>
+void PairSDPHKTGF::force_pass_loop(int newton_pair)
 {
   auto *avec = AtomVecSDPH::of(atom);
   double **x = atom->x, **vest = atom->vest, **f = atom->f;
@@ -796,20 +857,49 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
   double *theta = avec->theta, *dtheta = avec->dtheta, *temp = avec->temp, *dtemp = avec->dtemp;
   const int *type = atom->type;
   const int nlocal = atom->nlocal;
+  const int nall = nlocal + atom->nghost;
+  const int nsum = newton_pair ? nall : nlocal;
   const double eta2 = 0.01 * h * h;
   const double *factor = pair_factor.data();
   const double third = 1.0 / 3.0;
-  // members as locals: the compiler cannot tell that the writes to f, drho, ... leave them
-  // unchanged, and would reload each one from `this` for every pair
-  double **const sigma = stress_rho2;
-  const double *const c = sound_speed, *const p_fr = packing_rho2;
-  const double *const k_theta = theta_conductivity, *const k_heat = heat_conductivity;
   const double alpha = av_alpha, beta = av_beta, hh = h;
-  const bool work_to_theta = production, tally = evflag;
-  // 1 / c_s per type: a multiplication per pair instead of a division
-  inv_heat_capacity.resize(atom->ntypes + 1);
-  for (int t = 1; t <= atom->ntypes; t++) inv_heat_capacity[t] = 1.0 / c_s[t];
-  const double *inv_cs = inv_heat_capacity.data();
+  constexpr int NS = DIM == 2 ? 3 : 6;
+  // the stress components in the packed order (2-D: xx yy xy)
+  constexpr int stress_order[6] = {XX, YY, DIM == 2 ? XY : ZZ, XY, XZ, YZ};
+
+  PassBuffers<DIM> &buf = buffers<DIM>();
+  buf.force_sites.resize(nall);
+  ForceSite<DIM> *site = buf.force_sites.data();
+  for (int i = 0; i < nall; i++) {
+    ForceSite<DIM> &s = site[i];
+    for (int a = 0; a < DIM; a++) {
+      s.x[a] = x[i][a];
+      s.v[a] = vest[i][a];
+    }
+    for (int k = 0; k < NS; k++) s.sigma_rho2[k] = stress_rho2[i][stress_order[k]];
+    s.c = sound_speed[i];
+    s.p_fr_rho2 = packing_rho2[i];
+    s.k_theta = theta_conductivity[i];
+    s.theta = theta[i];
+    s.m = rmass[i];
+    s.rho = rho[i];
+  }
+  HeatSite *heat_site = nullptr;
+  if constexpr (HEAT) {
+    buf.heat_sites.resize(nall);
+    heat_site = buf.heat_sites.data();
+    for (int i = 0; i < nall; i++)
+      heat_site[i] = {heat_conductivity[i], temp[i], 1.0 / c_s[type[i]]};
+  }
+  // the sums start from the atom's values: the same additions in the same order
+  buf.force_sums.resize(nsum);
+  ForceSums<DIM> *sums = buf.force_sums.data();
+  for (int i = 0; i < nsum; i++) {
+    for (int a = 0; a < DIM; a++) sums[i].f[a] = f[i][a];
+    sums[i].drho = drho[i];
+    sums[i].dtheta = dtheta[i];
+    sums[i].dtemp = HEAT ? dtemp[i] : 0.0;
+  }
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -817,26 +907,30 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
   size_t k_pair = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const double mi = rmass[i], rhoi = rho[i];
-    const double *xi = x[i], *vi = vest[i], *si = sigma[i];
-    const double ci = c[i], pi_fr = p_fr[i];
-    const double kti = k_theta[i], khi = k_heat[i];
-    const double thetai = theta[i], tempi = temp[i];
-    const double inv_ci = inv_cs[type[i]];
+    const ForceSite<DIM> &si = site[i];
+    const double mi = si.m, rhoi = si.rho, ci = si.c, pi_fr = si.p_fr_rho2;
+    const double kti = si.k_theta, thetai = si.theta;
+    double khi = 0.0, tempi = 0.0, inv_ci = 0.0;
+    if constexpr (HEAT) {
+      khi = heat_site[i].k;
+      tempi = heat_site[i].temp;
+      inv_ci = heat_site[i].inv_c;
+    }
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    // i's sums in registers (f, drho, dtheta, dtemp of j are written in between)
+    // i's sums in registers (the sums of j are written in between)
     double fi[DIM], drhoi = 0.0, dthetai = 0.0, dtempi = 0.0;
     for (int a = 0; a < DIM; a++) fi[a] = 0.0;
     for (int jj = 0; jj < jnum; jj++, k_pair++) {
       const double wf = factor[k_pair];    // from the velocity-gradient pass
       if (wf == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
+      const ForceSite<DIM> &sj = site[j];
       double del[DIM], gw[DIM], vij[DIM];
       for (int a = 0; a < DIM; a++) {
-        del[a] = xi[a] - x[j][a];
+        del[a] = si.x[a] - sj.x[a];
         gw[a] = del[a] * wf;
-        vij[a] = vi[a] - vest[j][a];
+        vij[a] = si.v[a] - sj.v[a];
       }
       // sums start from their first term, not from 0.0 (x + 0.0 is not free in IEEE)
       double rsq = del[0] * del[0], vr = vij[0] * del[0];
@@ -844,29 +938,33 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
         rsq += del[a] * del[a];
         vr += vij[a] * del[a];
       }
-      const double mj = rmass[j], rhoj = rho[j];
+      const double mj = sj.m, rhoj = sj.rho;
       const double inv_r2 = 1.0 / (rsq + eta2);
 
-      // Monaghan artificial viscosity for approaching pairs
-      double pi_ij = 0.0;
-      if (vr < 0.0) {
-        const double mu = hh * vr * inv_r2;
-        const double c_ij = 0.5 * (ci + c[j]);
-        pi_ij = (-alpha * c_ij * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
-      }
+      // Monaghan artificial viscosity for approaching pairs, without a branch (vr < 0 is
+      // unpredictable): for vr >= 0, mu = 0 and Pi_ij = +0, as the zero it replaces
+      const double mu = hh * std::min(vr, 0.0) * inv_r2;
+      const double c_ij = 0.5 * (ci + sj.c);
+      const double pi_ij = (-alpha * c_ij * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
 
       // S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, t = S . grad_i W_ij
-      const double *sj = sigma[j];
-      double S[6], t[DIM];
-      S[XX] = si[XX] + sj[XX] - pi_ij;
-      S[YY] = si[YY] + sj[YY] - pi_ij;
-      S[XY] = si[XY] + sj[XY];
-      if constexpr (DIM == 3) {
-        S[ZZ] = si[ZZ] + sj[ZZ] - pi_ij;
-        S[XZ] = si[XZ] + sj[XZ];
-        S[YZ] = si[YZ] + sj[YZ];
+      const double *sgi = si.sigma_rho2, *sgj = sj.sigma_rho2;
+      double t[DIM];
+      if constexpr (DIM == 2) {
+        const double sxx = sgi[0] + sgj[0] - pi_ij, syy = sgi[1] + sgj[1] - pi_ij;
+        const double sxy = sgi[2] + sgj[2];
+        t[0] = sxx * gw[0] + sxy * gw[1];
+        t[1] = sxy * gw[0] + syy * gw[1];
+      } else {
+        double S[6];
+        S[XX] = sgi[0] + sgj[0] - pi_ij;
+        S[YY] = sgi[1] + sgj[1] - pi_ij;
+        S[ZZ] = sgi[2] + sgj[2] - pi_ij;
+        S[XY] = sgi[3] + sgj[3];
+        S[XZ] = sgi[4] + sgj[4];
+        S[YZ] = sgi[5] + sgj[5];
+        contract<DIM>(S, gw, t);
       }
-      contract<DIM>(S, gw, t);
       const double mm = mi * mj;
       double fpair[3] = {0.0, 0.0, 0.0};
       for (int a = 0; a < DIM; a++) fpair[a] = mm * t[a];
@@ -877,35 +975,46 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
       }
       // work on the mean flow that becomes granular heat: all of it but that of the packing
       // pressure, which is elastic (stored as e_el(rho) = int p_fr / rho^2 drho)
-      work += (pi_fr + p_fr[j]) * vgw;
+      work += (pi_fr + sj.p_fr_rho2) * vgw;
 
       // conduction (Cleary & Monaghan 1999; sdph_conduction.h): r_ij . grad_i W_ij = rsq wf
       const double cond = rsq * wf * inv_r2 / (rhoi * rhoj);
       const double q_theta =
-          cond * sdph::arithmetic_pair_conductivity(kti, k_theta[j]) * (thetai - theta[j]);
-      const double q_heat =
-          cond * sdph::harmonic_pair_conductivity(khi, k_heat[j]) * (tempi - temp[j]);
+          cond * sdph::arithmetic_pair_conductivity(kti, sj.k_theta) * (thetai - sj.theta);
+      double q_heat = 0.0;
+      if constexpr (HEAT)
+        q_heat = cond * sdph::harmonic_pair_conductivity(khi, heat_site[j].k) *
+            (tempi - heat_site[j].temp);
 
       for (int a = 0; a < DIM; a++) fi[a] += fpair[a];
       drhoi += mj * vgw;
-      if (work_to_theta) dthetai -= mj * work * third;
+      if constexpr (WORK) dthetai -= mj * work * third;
       dthetai += 2.0 / 3.0 * mj * q_theta;
-      dtempi += mj * q_heat * inv_ci;
+      if constexpr (HEAT) dtempi += mj * q_heat * inv_ci;
       if (newton_pair || j < nlocal) {
-        for (int a = 0; a < DIM; a++) f[j][a] -= fpair[a];
-        drho[j] += mi * vgw;
-        if (work_to_theta) dtheta[j] -= mi * work * third;
-        dtheta[j] -= 2.0 / 3.0 * mi * q_theta;
-        dtemp[j] -= mi * q_heat * inv_cs[type[j]];
+        ForceSums<DIM> &sum = sums[j];
+        for (int a = 0; a < DIM; a++) sum.f[a] -= fpair[a];
+        sum.drho += mi * vgw;
+        if constexpr (WORK) sum.dtheta -= mi * work * third;
+        sum.dtheta -= 2.0 / 3.0 * mi * q_theta;
+        if constexpr (HEAT) sum.dtemp -= mi * q_heat * heat_site[j].inv_c;
       }
-      if (tally)
+      if constexpr (TALLY)
         ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], del[0],
                      del[1], DIM == 3 ? del[DIM - 1] : 0.0);    // z: 0 in 2-D
     }
-    for (int a = 0; a < DIM; a++) f[i][a] += fi[a];
-    drho[i] += drhoi;
-    dtheta[i] += dthetai;
-    dtemp[i] += dtempi;
+    ForceSums<DIM> &sum = sums[i];
+    for (int a = 0; a < DIM; a++) sum.f[a] += fi[a];
+    sum.drho += drhoi;
+    sum.dtheta += dthetai;
+    if constexpr (HEAT) sum.dtemp += dtempi;
+  }
+
+  for (int i = 0; i < nsum; i++) {
+    for (int a = 0; a < DIM; a++) f[i][a] = sums[i].f[a];
+    drho[i] = sums[i].drho;
+    dtheta[i] = sums[i].dtheta;
+    if constexpr (HEAT) dtemp[i] = sums[i].dtemp;
   }
 }
 
@@ -1172,5 +1281,16 @@ void *PairSDPHKTGF::extract(const char *name, int &dim)
 
 double PairSDPHKTGF::memory_usage()
 {
-  return static_cast<double>(nmax) * (9 + 6 + 5) * sizeof(double);
+  double bytes = static_cast<double>(nmax) * (9 + 6 + 5) * sizeof(double);
+  bytes += static_cast<double>(pair_factor.capacity()) * sizeof(double);
+  auto add = [&bytes](const auto &buffers) {
+    bytes += buffers.gradient_sites.capacity() * sizeof(buffers.gradient_sites[0]) +
+        buffers.gradient_sums.capacity() * sizeof(double) +
+        buffers.force_sites.capacity() * sizeof(buffers.force_sites[0]) +
+        buffers.heat_sites.capacity() * sizeof(HeatSite) +
+        buffers.force_sums.capacity() * sizeof(buffers.force_sums[0]);
+  };
+  add(buffers_2d);
+  add(buffers_3d);
+  return bytes;
 }

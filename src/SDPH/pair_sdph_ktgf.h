@@ -96,9 +96,37 @@ class PairSDPHKTGF : public Pair {
   double *pressure;                   // p_s (local atoms; diagnostics)
   double *packing_rho2;               // p_fr / rho^2: its work is elastic, not granular heat
   std::vector<double> pair_factor;    // (1/r) dW/dr of each listed pair, pass 1 -> pass 3
-  std::vector<double> inv_heat_capacity;    // 1 / c_s per type, for the force pass
   std::vector<double> sin_friction;         // sin(friction angle) per type, for the stress pass
-  std::vector<double> particle_volume;      // m / rho (local + ghost), for the gradient pass
+
+  // What a pair pass reads and sums of a neighbour, packed per particle (local + ghost): a
+  // neighbour is one to two cache lines instead of a load from each of a dozen arrays.
+  // Gathered from the atom and pair arrays before the pass; the sums start from the atom's
+  // values and are written back after it, so every sum is formed in the same order.
+  template <int DIM> struct GradientSite {
+    double x[DIM], v[DIM], volume;    // position, vest, m / rho
+  };
+  template <int DIM> struct alignas(64) ForceSite {
+    double x[DIM], v[DIM];
+    double sigma_rho2[DIM == 2 ? 3 : 6];    // sigma / rho^2: xx yy xy (2-D), xx yy zz xy xz yz
+    double c, p_fr_rho2, k_theta, theta, m, rho;
+  };
+  // read only when heat conduction has something to conduct
+  struct HeatSite {
+    double k, temp, inv_c;    // alpha_s kappa_s, T, 1 / c_s
+  };
+  template <int DIM> struct alignas(64) ForceSums {
+    double f[DIM], drho, dtheta, dtemp;
+  };
+  template <int DIM> struct PassBuffers {
+    std::vector<GradientSite<DIM>> gradient_sites;
+    std::vector<double> gradient_sums;    // DIM x DIM per particle
+    std::vector<ForceSite<DIM>> force_sites;
+    std::vector<HeatSite> heat_sites;
+    std::vector<ForceSums<DIM>> force_sums;
+  };
+  PassBuffers<2> buffers_2d;
+  PassBuffers<3> buffers_3d;
+  template <int DIM> PassBuffers<DIM> &buffers();
 
   // time-step limits of the last force computation (all ranks)
   double dt_limit, dt_sound, dt_diffusion, max_sound_speed;
@@ -119,7 +147,11 @@ class PairSDPHKTGF : public Pair {
   // vector and tensor are zero, and skipping them is most of the saving
   template <int DIM, sdph::Kernel KERNEL> void velocity_gradient_pass(int newton_pair);
   void stress_pass(double &local_dt_sound, double &local_dt_diffusion, double &local_cmax);
+  // true when the heat fluxes of the force pass can be non-zero (heat yes, some kappa_s > 0
+  // and T not the same at every local and ghost particle); otherwise they are exactly 0
+  bool heat_flows() const;
   template <int DIM> void force_pass(int newton_pair);
+  template <int DIM, bool HEAT, bool WORK, bool TALLY> void force_pass_loop(int newton_pair);
   void check_time_step(double, double, double);
 };
 
