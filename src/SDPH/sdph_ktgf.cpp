@@ -48,11 +48,18 @@ double lun_radial_distribution(double alpha, double alpha_max)
 
 double lun_radial_distribution_derivative(double alpha, double alpha_max)
 {
+  double g0, dg0;
+  lun_radial_distribution_and_derivative(alpha, alpha_max, g0, dg0);
+  return dg0;
+}
+
+void lun_radial_distribution_and_derivative(double alpha, double alpha_max, double &g0, double &dg0)
+{
   // d/da [1 - (a/am)^(1/3)]^(-1) = g0^2 (1/3) (a/am)^(-2/3) / am, with g0 from the same
   // cube root (the same bits as lun_radial_distribution)
   const double ratio = std::cbrt(alpha / alpha_max);
-  const double g0 = 1.0 / (1.0 - ratio);
-  return g0 * g0 / (3.0 * alpha_max * ratio * ratio);
+  g0 = 1.0 / (1.0 - ratio);
+  dg0 = g0 * g0 / (3.0 * alpha_max * ratio * ratio);
 }
 
 double carnahan_starling_radial_distribution(double alpha, double /*alpha_max*/)
@@ -68,12 +75,22 @@ double carnahan_starling_radial_distribution_derivative(double alpha, double /*a
   return (2.5 - alpha) / (v2 * v2);
 }
 
+void carnahan_starling_radial_distribution_and_derivative(double alpha, double alpha_max,
+                                                          double &g0, double &dg0)
+{
+  g0 = carnahan_starling_radial_distribution(alpha, alpha_max);
+  dg0 = carnahan_starling_radial_distribution_derivative(alpha, alpha_max);
+}
+
 ClosureTable<RadialDistribution> radial_distributions()
 {
   static constexpr ClosureRow<RadialDistribution> rows[] = {
-      {"lun", {lun_radial_distribution, lun_radial_distribution_derivative}},
+      {"lun",
+       {lun_radial_distribution, lun_radial_distribution_derivative,
+        lun_radial_distribution_and_derivative}},
       {"carnahan-starling",
-       {carnahan_starling_radial_distribution, carnahan_starling_radial_distribution_derivative}},
+       {carnahan_starling_radial_distribution, carnahan_starling_radial_distribution_derivative,
+        carnahan_starling_radial_distribution_and_derivative}},
   };
   return rows;
 }
@@ -182,9 +199,10 @@ SolidsState evaluate_solids_state(const SolidsMaterial &material, const ClosureS
   // limit (PHYSICS.md: cap g0 as alpha -> alpha_max) and in empty regions.
   const double alpha_cap = alpha_max - settings.packing_law.gap;
   const double alpha_g0 = std::clamp(s.alpha, settings.alpha_floor, alpha_cap);
-  s.g0 = settings.g0_model.value(alpha_g0, alpha_max);
+  double dg0;
+  settings.g0_model.value_and_derivative(alpha_g0, alpha_max, s.g0, dg0);
   const bool g0_varies = s.alpha > settings.alpha_floor && s.alpha < alpha_cap;
-  const double dg0 = g0_varies ? settings.g0_model.derivative(alpha_g0, alpha_max) : 0.0;
+  if (!g0_varies) dg0 = 0.0;
 
   double dp_dalpha = 0.0;
   if (settings.kinetic_pressure) {

@@ -11,10 +11,13 @@ namespace sdph {
 
 // ---- radial distribution function g0(alpha) at contact --------------------------------
 
-// A g0 closure: its value and its slope d g0 / d alpha.
+// A g0 closure: its value and its slope d g0 / d alpha, and both from one evaluation (the
+// same bits as the two calls; the Lun form shares its cube root, a third of the stress pass's
+// closure time).
 struct RadialDistribution {
   double (*value)(double alpha, double alpha_max);
   double (*derivative)(double alpha, double alpha_max);
+  void (*value_and_derivative)(double alpha, double alpha_max, double &g0, double &dg0);
   bool operator==(const RadialDistribution &other) const
   {
     return value == other.value && derivative == other.derivative;
@@ -26,10 +29,14 @@ struct RadialDistribution {
 // 0 <= alpha < alpha_max; the derivative alpha > 0.
 double lun_radial_distribution(double alpha, double alpha_max);
 double lun_radial_distribution_derivative(double alpha, double alpha_max);
+void lun_radial_distribution_and_derivative(double alpha, double alpha_max, double &g0,
+                                            double &dg0);
 // Carnahan-Starling: g0 = (1 - alpha/2) / (1 - alpha)^3, independent of alpha_max.
 // Requires alpha < 1.
 double carnahan_starling_radial_distribution(double alpha, double alpha_max);
 double carnahan_starling_radial_distribution_derivative(double alpha, double alpha_max);
+void carnahan_starling_radial_distribution_and_derivative(double alpha, double alpha_max,
+                                                          double &g0, double &dg0);
 
 // The g0 closures by name: lun, carnahan-starling.
 ClosureTable<RadialDistribution> radial_distributions();
@@ -97,7 +104,8 @@ struct SolidsMaterial {
 };
 
 struct ClosureSettings {
-  RadialDistribution g0_model = {lun_radial_distribution, lun_radial_distribution_derivative};
+  RadialDistribution g0_model = {lun_radial_distribution, lun_radial_distribution_derivative,
+                                 lun_radial_distribution_and_derivative};
   bool kinetic_pressure = true;    // Lun pressure (T1-25)
   bool viscosity = true;           // mu_col + mu_kin and lambda_s
   bool friction = true;            // Schaeffer frictional viscosity

@@ -38,6 +38,11 @@ TEST(KTGF, RadialDistributionDerivatives)
       const double fd =
           (row.closure.value(alpha + eps, am) - row.closure.value(alpha - eps, am)) / (2 * eps);
       EXPECT_NEAR(row.closure.derivative(alpha, am), fd, 1e-6 * std::fabs(fd)) << row.name;
+      // the pair's one-call form gives the same bits as the two calls
+      double g0 = 0.0, dg0 = 0.0;
+      row.closure.value_and_derivative(alpha, am, g0, dg0);
+      EXPECT_EQ(g0, row.closure.value(alpha, am)) << row.name;
+      EXPECT_EQ(dg0, row.closure.derivative(alpha, am)) << row.name;
       checked++;
     }
   EXPECT_EQ(checked, 2 * 4);
@@ -63,8 +68,12 @@ TEST(KTGF, RadialDistributionTableSelectsByName)
   // the default of the pair is the paper's (Lun), and a row's index identifies its closure
   EXPECT_EQ(table.index_of(ClosureSettings().g0_model), 0u);
   EXPECT_EQ(table.index_of(cs->closure), 1u);
-  EXPECT_EQ(table.index_of({lun_radial_distribution, carnahan_starling_radial_distribution}),
+  EXPECT_EQ(table.index_of({lun_radial_distribution, carnahan_starling_radial_distribution,
+                            lun_radial_distribution_and_derivative}),
             table.size());
+  EXPECT_EQ(lun->closure.value_and_derivative, &lun_radial_distribution_and_derivative);
+  EXPECT_EQ(cs->closure.value_and_derivative,
+            &carnahan_starling_radial_distribution_and_derivative);
 }
 
 TEST(KTGF, ClosureHandValues)
