@@ -60,13 +60,14 @@ template <Kernel K> class GradientFactor {
       const double s = std::max(1.0 - 0.5 * q, 0.0);
       return coefficient * s * s * s;
     }
-    // sigma_D / h^2 {-3 + 9/4 q  (q < 1);  -3/4 (2 - q)^2 / q  (1 <= q < 2)}
-    if (q < 1.0) return coefficient * (-3.0 + 2.25 * q);
-    if (q < 2.0) {
-      const double s = 2.0 - q;
-      return -coefficient * 0.75 * s * s / q;
-    }
-    return 0.0;
+    // sigma_D / h^2 {-3 + 9/4 q  (q < 1);  -3/4 (2 - q)^2 / q  (1 <= q < 2)}, both branches
+    // evaluated and one selected: which one a neighbour needs is unpredictable, and a missed
+    // branch costs more than the division (the unused -inf at q = 0 is discarded); the clamp
+    // gives (-)0 beyond the support
+    const double inner = coefficient * (-3.0 + 2.25 * q);
+    const double s = std::max(2.0 - q, 0.0);
+    const double outer = -coefficient * 0.75 * s * s / q;
+    return q < 1.0 ? inner : outer;
   }
 
  private:
