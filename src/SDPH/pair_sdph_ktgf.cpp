@@ -883,6 +883,7 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
     s.theta = theta[i];
     s.m = rmass[i];
     s.rho = rho[i];
+    s.inv_rho = 1.0 / rho[i];
   }
   HeatSite *heat_site = nullptr;
   if constexpr (HEAT) {
@@ -908,7 +909,8 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const ForceSite<DIM> &si = site[i];
-    const double mi = si.m, rhoi = si.rho, ci = si.c, pi_fr = si.p_fr_rho2;
+    const double mi = si.m, rhoi = si.rho, inv_rhoi = si.inv_rho, ci = si.c;
+    const double pi_fr = si.p_fr_rho2;
     const double kti = si.k_theta, thetai = si.theta;
     double khi = 0.0, tempi = 0.0, inv_ci = 0.0;
     if constexpr (HEAT) {
@@ -938,14 +940,18 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
         rsq += del[a] * del[a];
         vr += vij[a] * del[a];
       }
-      const double mj = sj.m, rhoj = sj.rho;
-      const double inv_r2 = 1.0 / (rsq + eta2);
+      const double mj = sj.m;
+      // 1 / (r^2 + eta^2) and 1 / mean(rho) from one division
+      const double r2_eta = rsq + eta2, rho_sum = rhoi + sj.rho;
+      const double inv_product = 1.0 / (r2_eta * rho_sum);
+      const double inv_r2 = inv_product * rho_sum;
+      const double inv_mean_rho = 2.0 * r2_eta * inv_product;
 
       // Monaghan artificial viscosity for approaching pairs, without a branch (vr < 0 is
       // unpredictable): for vr >= 0, mu = 0 and Pi_ij = +0, as the zero it replaces
       const double mu = hh * std::min(vr, 0.0) * inv_r2;
       const double c_ij = 0.5 * (ci + sj.c);
-      const double pi_ij = (-alpha * c_ij * mu + beta * mu * mu) / (0.5 * (rhoi + rhoj));
+      const double pi_ij = (-alpha * c_ij * mu + beta * mu * mu) * inv_mean_rho;
 
       // S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, t = S . grad_i W_ij
       const double *sgi = si.sigma_rho2, *sgj = sj.sigma_rho2;
@@ -978,7 +984,7 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
       work += (pi_fr + sj.p_fr_rho2) * vgw;
 
       // conduction (Cleary & Monaghan 1999; sdph_conduction.h): r_ij . grad_i W_ij = rsq wf
-      const double cond = rsq * wf * inv_r2 / (rhoi * rhoj);
+      const double cond = rsq * wf * inv_r2 * inv_rhoi * sj.inv_rho;
       const double q_theta =
           cond * sdph::arithmetic_pair_conductivity(kti, sj.k_theta) * (thetai - sj.theta);
       double q_heat = 0.0;

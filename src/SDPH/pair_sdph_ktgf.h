@@ -108,7 +108,7 @@ class PairSDPHKTGF : public Pair {
   template <int DIM> struct alignas(64) ForceSite {
     double x[DIM], v[DIM];
     double sigma_rho2[DIM == 2 ? 3 : 6];    // sigma / rho^2: xx yy xy (2-D), xx yy zz xy xz yz
-    double c, p_fr_rho2, k_theta, theta, m, rho;
+    double c, p_fr_rho2, k_theta, theta, m, rho, inv_rho;
   };
   // read only when heat conduction has something to conduct
   struct HeatSite {
