@@ -631,25 +631,20 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
   double **x = atom->x, **vest = atom->vest;
   double *rmass = atom->rmass, *rho = atom->rho;
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int nzero = newton_pair ? nall : nlocal;
+  const int nzero = newton_pair ? nlocal + atom->nghost : nlocal;
   const double cutsq_all = 4.0 * h * h;
   const sdph::GradientFactor<KERNEL> kernel_factor(h, DIM);
-  constexpr int NG = DIM * DIM;
+  double **const grad = gradv;    // a local: not reloaded from `this` after every store
 
-  // x, vest and m / rho (one division per particle, not per pair) side by side
-  PassBuffers<DIM> &buf = buffers<DIM>();
-  buf.gradient_sites.resize(nall);
-  GradientSite<DIM> *site = buf.gradient_sites.data();
-  for (int i = 0; i < nall; i++) {
-    for (int a = 0; a < DIM; a++) {
-      site[i].x[a] = x[i][a];
-      site[i].v[a] = vest[i][a];
-    }
-    site[i].volume = rmass[i] / rho[i];
-  }
-  buf.gradient_sums.assign(static_cast<size_t>(nzero) * NG, 0.0);
-  double *sums = buf.gradient_sums.data();
+  // the components a 2-D pass never fills (z rows and columns) stay zero
+  for (int i = 0; i < nzero; i++)
+    for (int k = 0; k < 9; k++) grad[i][k] = 0.0;
+
+  // m / rho of every particle once, not one division per pair
+  const int nall = nlocal + atom->nghost;
+  particle_volume.resize(nall);
+  double *volume = particle_volume.data();
+  for (int i = 0; i < nall; i++) volume[i] = rmass[i] / rho[i];
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -664,16 +659,16 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
-    const GradientSite<DIM> si = site[i];
-    // i's sum in registers: the sums of j are written in between, so the compiler could not
-    // keep i's there itself
-    double gi[NG];
-    for (int k = 0; k < NG; k++) gi[k] = 0.0;
+    const double *xi = x[i], *vi = vest[i];
+    const double wmi = volume[i];
+    // i's sum in registers: gradv[j] may be written in between, so the compiler could not
+    // keep gradv[i] there itself
+    double gi[DIM * DIM];
+    for (int k = 0; k < DIM * DIM; k++) gi[k] = 0.0;
     for (int jj = 0; jj < jnum; jj++, k_pair++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const GradientSite<DIM> &sj = site[j];
       double del[DIM];
-      for (int a = 0; a < DIM; a++) del[a] = si.x[a] - sj.x[a];
+      for (int a = 0; a < DIM; a++) del[a] = xi[a] - x[j][a];
       double rsq = del[0] * del[0];
       for (int a = 1; a < DIM; a++) rsq += del[a] * del[a];
       // the kernel factor is kept for the force pass (same list, same order)
@@ -681,28 +676,20 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
       factor[k_pair] = wf;
       if (wf == 0.0) continue;
       double dv[DIM];
-      for (int a = 0; a < DIM; a++) dv[a] = sj.v[a] - si.v[a];
+      for (int a = 0; a < DIM; a++) dv[a] = vest[j][a] - vi[a];
       // grad_i W_ij = del wf; the j side has (v_i - v_j) (x) grad_j W_ji = dv (x) del wf too
-      const double wi = sj.volume * wf, wj = si.volume * wf;
+      const double wi = volume[j] * wf, wj = wmi * wf;
       for (int a = 0; a < DIM; a++)
         for (int b = 0; b < DIM; b++) gi[DIM * a + b] += wi * dv[a] * del[b];
       if (newton_pair || j < nlocal) {
-        double *gj = sums + static_cast<size_t>(j) * NG;
+        double *gj = grad[j];
         for (int a = 0; a < DIM; a++)
-          for (int b = 0; b < DIM; b++) gj[DIM * a + b] += wj * dv[a] * del[b];
+          for (int b = 0; b < DIM; b++) gj[3 * a + b] += wj * dv[a] * del[b];
       }
     }
-    double *g = sums + static_cast<size_t>(i) * NG;
-    for (int k = 0; k < NG; k++) g[k] += gi[k];
-  }
-
-  // into the 3 x 3 rows; the components a 2-D pass never fills (z rows and columns) are 0
-  for (int i = 0; i < nzero; i++) {
-    double *G = gradv[i];
-    const double *g = sums + static_cast<size_t>(i) * NG;
-    for (int k = 0; k < 9; k++) G[k] = 0.0;
+    double *g = grad[i];
     for (int a = 0; a < DIM; a++)
-      for (int b = 0; b < DIM; b++) G[3 * a + b] = g[DIM * a + b];
+      for (int b = 0; b < DIM; b++) g[3 * a + b] += gi[DIM * a + b];
   }
 }
 
@@ -1288,11 +1275,10 @@ void *PairSDPHKTGF::extract(const char *name, int &dim)
 double PairSDPHKTGF::memory_usage()
 {
   double bytes = static_cast<double>(nmax) * (9 + 6 + 5) * sizeof(double);
-  bytes += static_cast<double>(pair_factor.capacity()) * sizeof(double);
+  bytes +=
+      static_cast<double>(pair_factor.capacity() + particle_volume.capacity()) * sizeof(double);
   auto add = [&bytes](const auto &buffers) {
-    bytes += buffers.gradient_sites.capacity() * sizeof(buffers.gradient_sites[0]) +
-        buffers.gradient_sums.capacity() * sizeof(double) +
-        buffers.force_sites.capacity() * sizeof(buffers.force_sites[0]) +
+    bytes += buffers.force_sites.capacity() * sizeof(buffers.force_sites[0]) +
         buffers.heat_sites.capacity() * sizeof(HeatSite) +
         buffers.force_sums.capacity() * sizeof(buffers.force_sums[0]);
   };

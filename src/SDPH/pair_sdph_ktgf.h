@@ -98,13 +98,11 @@ class PairSDPHKTGF : public Pair {
   std::vector<double> pair_factor;    // (1/r) dW/dr of each listed pair, pass 1 -> pass 3
   std::vector<double> sin_friction;         // sin(friction angle) per type, for the stress pass
 
-  // What a pair pass reads and sums of a neighbour, packed per particle (local + ghost): a
+  std::vector<double> particle_volume;    // m / rho (local + ghost), for the gradient pass
+  // What the force pass reads and sums of a neighbour, packed per particle (local + ghost): a
   // neighbour is one to two cache lines instead of a load from each of a dozen arrays.
   // Gathered from the atom and pair arrays before the pass; the sums start from the atom's
   // values and are written back after it, so every sum is formed in the same order.
-  template <int DIM> struct GradientSite {
-    double x[DIM], v[DIM], volume;    // position, vest, m / rho
-  };
   template <int DIM> struct alignas(64) ForceSite {
     double x[DIM], v[DIM];
     double sigma_rho2[DIM == 2 ? 3 : 6];    // sigma / rho^2: xx yy xy (2-D), xx yy zz xy xz yz
@@ -118,8 +116,6 @@ class PairSDPHKTGF : public Pair {
     double f[DIM], drho, dtheta, dtemp;
   };
   template <int DIM> struct PassBuffers {
-    std::vector<GradientSite<DIM>> gradient_sites;
-    std::vector<double> gradient_sums;    // DIM x DIM per particle
     std::vector<ForceSite<DIM>> force_sites;
     std::vector<HeatSite> heat_sites;
     std::vector<ForceSums<DIM>> force_sums;
