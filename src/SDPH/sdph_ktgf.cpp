@@ -106,31 +106,60 @@ double kinetic_pressure_derivative(double alpha, double rho_s, double e, double 
   return rho_s * theta * (1.0 + 2.0 * (1.0 + e) * (2.0 * alpha * g0 + alpha * alpha * dg0));
 }
 
+namespace {
+  // The closures with their square roots of Theta as arguments: evaluate_solids_state takes
+  // sqrt(Theta/pi) and sqrt(pi Theta) once for its four closures instead of six times (each
+  // a division and a sqrt).  The products are those of the public functions, factor for
+  // factor in the same order, so the results are the same bits.
+  double collisional_viscosity_of_root(double alpha, double rho_s, double d, double g0, double e,
+                                       double root_theta_over_pi)
+  {
+    return 0.8 * alpha * rho_s * d * g0 * (1.0 + e) * root_theta_over_pi;
+  }
+
+  double kinetic_viscosity_of_root(double alpha, double rho_s, double d, double g0, double e,
+                                   double root_pi_theta)
+  {
+    const double bracket = 1.0 + 0.8 * g0 * alpha * (1.0 + e);
+    return 10.0 * rho_s * d * root_pi_theta / (96.0 * alpha * (1.0 + e) * g0) * bracket * bracket;
+  }
+
+  double bulk_viscosity_of_root(double alpha, double rho_s, double d, double g0, double e,
+                                double root_theta_over_pi)
+  {
+    return 4.0 / 3.0 * alpha * rho_s * d * g0 * (1.0 + e) * root_theta_over_pi;
+  }
+
+  double granular_conductivity_of_roots(double alpha, double rho_s, double d, double g0, double e,
+                                        double root_pi_theta, double root_theta_over_pi)
+  {
+    const double bracket = 1.0 + 1.2 * alpha * g0 * (1.0 + e);
+    return 150.0 * rho_s * d * root_pi_theta / (384.0 * (1.0 + e) * g0) * bracket * bracket +
+        2.0 * rho_s * alpha * alpha * d * (1.0 + e) * g0 * root_theta_over_pi;
+  }
+}    // namespace
+
 double collisional_viscosity(double alpha, double rho_s, double d, double g0, double e,
                              double theta)
 {
-  return 0.8 * alpha * rho_s * d * g0 * (1.0 + e) * std::sqrt(theta / M_PI);
+  return collisional_viscosity_of_root(alpha, rho_s, d, g0, e, std::sqrt(theta / M_PI));
 }
 
 double kinetic_viscosity(double alpha, double rho_s, double d, double g0, double e, double theta)
 {
-  const double bracket = 1.0 + 0.8 * g0 * alpha * (1.0 + e);
-  return 10.0 * rho_s * d * std::sqrt(M_PI * theta) / (96.0 * alpha * (1.0 + e) * g0) * bracket *
-      bracket;
+  return kinetic_viscosity_of_root(alpha, rho_s, d, g0, e, std::sqrt(M_PI * theta));
 }
 
 double bulk_viscosity(double alpha, double rho_s, double d, double g0, double e, double theta)
 {
-  return 4.0 / 3.0 * alpha * rho_s * d * g0 * (1.0 + e) * std::sqrt(theta / M_PI);
+  return bulk_viscosity_of_root(alpha, rho_s, d, g0, e, std::sqrt(theta / M_PI));
 }
 
 double granular_conductivity(double alpha, double rho_s, double d, double g0, double e,
                              double theta)
 {
-  const double bracket = 1.0 + 1.2 * alpha * g0 * (1.0 + e);
-  return 150.0 * rho_s * d * std::sqrt(M_PI * theta) / (384.0 * (1.0 + e) * g0) * bracket *
-      bracket +
-      2.0 * rho_s * alpha * alpha * d * (1.0 + e) * g0 * std::sqrt(theta / M_PI);
+  return granular_conductivity_of_roots(alpha, rho_s, d, g0, e, std::sqrt(M_PI * theta),
+                                        std::sqrt(theta / M_PI));
 }
 
 double collisional_dissipation(double alpha, double rho_s, double d, double g0, double e,
@@ -218,14 +247,19 @@ SolidsState evaluate_solids_state(const SolidsMaterial &material, const ClosureS
   s.pressure = s.kinetic_pressure + s.packing_pressure;
   s.sound_speed2 = dp_dalpha / rho_s;    // d p / d rho = (d p / d alpha) / rho_s
 
+  const bool transport = (settings.viscosity || settings.conduction) && theta > 0.0;
+  const double root_theta_over_pi = transport ? std::sqrt(theta / M_PI) : 0.0;
+  const double root_pi_theta = transport ? std::sqrt(M_PI * theta) : 0.0;
   if (settings.viscosity && theta > 0.0) {
     const double alpha_guarded = std::max(s.alpha, settings.alpha_floor);
-    s.shear_viscosity = collisional_viscosity(s.alpha, rho_s, d, s.g0, e, theta) +
-        kinetic_viscosity(alpha_guarded, rho_s, d, s.g0, e, theta);
-    s.bulk_viscosity = bulk_viscosity(s.alpha, rho_s, d, s.g0, e, theta);
+    s.shear_viscosity =
+        collisional_viscosity_of_root(s.alpha, rho_s, d, s.g0, e, root_theta_over_pi) +
+        kinetic_viscosity_of_root(alpha_guarded, rho_s, d, s.g0, e, root_pi_theta);
+    s.bulk_viscosity = bulk_viscosity_of_root(s.alpha, rho_s, d, s.g0, e, root_theta_over_pi);
   }
   if (settings.conduction && theta > 0.0)
-    s.conductivity = granular_conductivity(s.alpha, rho_s, d, s.g0, e, theta);
+    s.conductivity = granular_conductivity_of_roots(s.alpha, rho_s, d, s.g0, e, root_pi_theta,
+                                                    root_theta_over_pi);
   if (settings.dissipation && theta > 0.0)
     s.dissipation = collisional_dissipation(s.alpha, rho_s, d, s.g0, e, theta);
   return s;
