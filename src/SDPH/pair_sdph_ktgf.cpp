@@ -89,6 +89,29 @@ template <int DIM> inline void contract(const double *S, const double *g, double
   }
 }
 
+// t = S . g with S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I from the force pass's packed
+// stresses (2-D: xx yy xy; 3-D: xx yy zz xy xz yz)
+template <int DIM>
+inline void pair_traction(const double *si, const double *sj, double pi_ij, const double *g,
+                          double *t)
+{
+  if constexpr (DIM == 2) {
+    const double sxx = si[0] + sj[0] - pi_ij, syy = si[1] + sj[1] - pi_ij;
+    const double sxy = si[2] + sj[2];
+    t[0] = sxx * g[0] + sxy * g[1];
+    t[1] = sxy * g[0] + syy * g[1];
+  } else {
+    double S[6];
+    S[XX] = si[0] + sj[0] - pi_ij;
+    S[YY] = si[1] + sj[1] - pi_ij;
+    S[ZZ] = si[2] + sj[2] - pi_ij;
+    S[XY] = si[3] + sj[3];
+    S[XZ] = si[4] + sj[4];
+    S[YZ] = si[5] + sj[5];
+    contract<DIM>(S, g, t);
+  }
+}
+
 // alpha_max of a material against the settings: the g0 cap alpha_max - packing/gap above
 // alpha/floor (the clip of alpha for g0 needs floor < cap) and, with packing, above alpha/min
 void check_packing_limits(double alpha_max, const sdph::ClosureSettings &closures,
@@ -838,56 +861,21 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
 template <int DIM, bool HEAT, bool WORK, bool TALLY>
 void PairSDPHKTGF::force_pass_loop(int newton_pair)
 {
+  double **f = atom->f;
   auto *avec = AtomVecSDPH::of(atom);
-  double **x = atom->x, **vest = atom->vest, **f = atom->f;
-  double *rmass = atom->rmass, *rho = atom->rho, *drho = atom->drho;
-  double *theta = avec->theta, *dtheta = avec->dtheta, *temp = avec->temp, *dtemp = avec->dtemp;
-  const int *type = atom->type;
+  double *drho = atom->drho, *dtheta = avec->dtheta, *dtemp = avec->dtemp;
   const int nlocal = atom->nlocal;
-  const int nall = nlocal + atom->nghost;
-  const int nsum = newton_pair ? nall : nlocal;
+  const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
   const double eta2 = 0.01 * h * h;
   const double *factor = pair_factor.data();
   const double third = 1.0 / 3.0;
   const double alpha = av_alpha, beta = av_beta, hh = h;
-  constexpr int NS = DIM == 2 ? 3 : 6;
-  // the stress components in the packed order (2-D: xx yy xy)
-  constexpr int stress_order[6] = {XX, YY, DIM == 2 ? XY : ZZ, XY, XZ, YZ};
 
+  gather_force_data<DIM, HEAT>(nsum);
   PassBuffers<DIM> &buf = buffers<DIM>();
-  buf.force_sites.resize(nall);
-  ForceSite<DIM> *site = buf.force_sites.data();
-  for (int i = 0; i < nall; i++) {
-    ForceSite<DIM> &s = site[i];
-    for (int a = 0; a < DIM; a++) {
-      s.x[a] = x[i][a];
-      s.v[a] = vest[i][a];
-    }
-    for (int k = 0; k < NS; k++) s.sigma_rho2[k] = stress_rho2[i][stress_order[k]];
-    s.c = sound_speed[i];
-    s.p_fr_rho2 = packing_rho2[i];
-    s.k_theta = theta_conductivity[i];
-    s.theta = theta[i];
-    s.m = rmass[i];
-    s.rho = rho[i];
-    s.inv_rho = 1.0 / rho[i];
-  }
-  HeatSite *heat_site = nullptr;
-  if constexpr (HEAT) {
-    buf.heat_sites.resize(nall);
-    heat_site = buf.heat_sites.data();
-    for (int i = 0; i < nall; i++)
-      heat_site[i] = {heat_conductivity[i], temp[i], 1.0 / c_s[type[i]]};
-  }
-  // the sums start from the atom's values: the same additions in the same order
-  buf.force_sums.resize(nsum);
+  const ForceSite<DIM> *site = buf.force_sites.data();
+  const HeatSite *heat_site = HEAT ? buf.heat_sites.data() : nullptr;
   ForceSums<DIM> *sums = buf.force_sums.data();
-  for (int i = 0; i < nsum; i++) {
-    for (int a = 0; a < DIM; a++) sums[i].f[a] = f[i][a];
-    sums[i].drho = drho[i];
-    sums[i].dtheta = dtheta[i];
-    sums[i].dtemp = HEAT ? dtemp[i] : 0.0;
-  }
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
@@ -941,23 +929,8 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
       const double pi_ij = (-alpha * c_ij * mu + beta * mu * mu) * inv_mean_rho;
 
       // S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, t = S . grad_i W_ij
-      const double *sgi = si.sigma_rho2, *sgj = sj.sigma_rho2;
       double t[DIM];
-      if constexpr (DIM == 2) {
-        const double sxx = sgi[0] + sgj[0] - pi_ij, syy = sgi[1] + sgj[1] - pi_ij;
-        const double sxy = sgi[2] + sgj[2];
-        t[0] = sxx * gw[0] + sxy * gw[1];
-        t[1] = sxy * gw[0] + syy * gw[1];
-      } else {
-        double S[6];
-        S[XX] = sgi[0] + sgj[0] - pi_ij;
-        S[YY] = sgi[1] + sgj[1] - pi_ij;
-        S[ZZ] = sgi[2] + sgj[2] - pi_ij;
-        S[XY] = sgi[3] + sgj[3];
-        S[XZ] = sgi[4] + sgj[4];
-        S[YZ] = sgi[5] + sgj[5];
-        contract<DIM>(S, gw, t);
-      }
+      pair_traction<DIM>(si.sigma_rho2, sj.sigma_rho2, pi_ij, gw, t);
       const double mm = mi * mj;
       double fpair[3] = {0.0, 0.0, 0.0};
       for (int a = 0; a < DIM; a++) fpair[a] = mm * t[a];
@@ -1008,6 +981,52 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
     drho[i] = sums[i].drho;
     dtheta[i] = sums[i].dtheta;
     if constexpr (HEAT) dtemp[i] = sums[i].dtemp;
+  }
+}
+
+// the force pass's records of every local and ghost particle, and its sums started from
+// the atom's values (nsum particles: with newton_pair the ghosts too)
+template <int DIM, bool HEAT> void PairSDPHKTGF::gather_force_data(int nsum)
+{
+  auto *avec = AtomVecSDPH::of(atom);
+  double **x = atom->x, **vest = atom->vest, **f = atom->f;
+  const double *rmass = atom->rmass, *rho = atom->rho, *theta = avec->theta;
+  const int *type = atom->type;
+  const int nall = atom->nlocal + atom->nghost;
+  constexpr int NS = DIM == 2 ? 3 : 6;
+  // the stress components in the packed order (2-D: xx yy xy)
+  constexpr int stress_order[6] = {XX, YY, DIM == 2 ? XY : ZZ, XY, XZ, YZ};
+
+  PassBuffers<DIM> &buf = buffers<DIM>();
+  buf.force_sites.resize(nall);
+  ForceSite<DIM> *site = buf.force_sites.data();
+  for (int i = 0; i < nall; i++) {
+    ForceSite<DIM> &s = site[i];
+    for (int a = 0; a < DIM; a++) {
+      s.x[a] = x[i][a];
+      s.v[a] = vest[i][a];
+    }
+    for (int k = 0; k < NS; k++) s.sigma_rho2[k] = stress_rho2[i][stress_order[k]];
+    s.c = sound_speed[i];
+    s.p_fr_rho2 = packing_rho2[i];
+    s.k_theta = theta_conductivity[i];
+    s.theta = theta[i];
+    s.m = rmass[i];
+    s.rho = rho[i];
+    s.inv_rho = 1.0 / rho[i];
+  }
+  if constexpr (HEAT) {
+    buf.heat_sites.resize(nall);
+    for (int i = 0; i < nall; i++)
+      buf.heat_sites[i] = {heat_conductivity[i], avec->temp[i], 1.0 / c_s[type[i]]};
+  }
+  buf.force_sums.resize(nsum);
+  ForceSums<DIM> *sums = buf.force_sums.data();
+  for (int i = 0; i < nsum; i++) {
+    for (int a = 0; a < DIM; a++) sums[i].f[a] = f[i][a];
+    sums[i].drho = atom->drho[i];
+    sums[i].dtheta = avec->dtheta[i];
+    sums[i].dtemp = HEAT ? avec->dtemp[i] : 0.0;
   }
 }
 

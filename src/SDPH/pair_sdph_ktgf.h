@@ -148,6 +148,7 @@ class PairSDPHKTGF : public Pair {
   bool heat_flows() const;
   template <int DIM> void force_pass(int newton_pair);
   template <int DIM, bool HEAT, bool WORK, bool TALLY> void force_pass_loop(int newton_pair);
+  template <int DIM, bool HEAT> void gather_force_data(int nsum);
   void check_time_step(double, double, double);
 };
 
