@@ -1,24 +1,31 @@
 #!/bin/sh
-# SDPH against CFD-DEM on the jet-bubbling bed of examples/jet-bed (issue 18): the DEM run
-# (in.dem, every grain a GRANULAR sphere) once, then SDPH (in.sdph) at PPC particles per gas
+# SDPH against CFD-DEM on the jet-bubbling bed of examples/jet-bed (issue 18): the DEM pour
+# (in.dem -var start pour: the grains fall from a loose lattice and settle, without gas; the
+# bed is written to OUT/dem_bed.data once), the DEM run (in.dem -var start poured, every
+# grain a GRANULAR sphere, from that bed) once, then SDPH (in.sdph) at PPC particles per gas
 # cell along each axis (default "1 2 3 4": spacings 5, 2.5, 1.67, 1.25 mm, 75 to 4.7 grains
-# of the DEM slab per particle), all on 2 ranks, 0.08 s after the jump of the orifice to
-# VINJ m/s (default 10; at 3 m/s neither model forms a bubble larger than three cells,
-# doc/validation/dem.md); then
+# of the DEM slab per particle), all on 2 ranks, TEND = 0.07 s after the jump of the orifice
+# to VINJ m/s (default 10; at 3 m/s neither model forms a bubble larger than three cells,
+# doc/validation/dem.md): the bubble erupts at about 0.072 s, and SDPH at ppc 2 stopped at
+# 0.074 s with a non-finite density after particles thrown against the lid exceeded
+# fix wall/penalty's time-step limit; then
 # bench/sdph_vs_dem.py prints per run the wall time and CPU time on 2 ranks, grain- or
 # particle-steps per second, D_e(t) at the thermo samples, the detachment, the bed pressure
 # drop before the jump, max |D_e - D_e(DEM)| over the growth and the cost ratio DEM/SDPH,
 # and plots D_e(t) of all runs (bench/sdph_vs_dem.png, copied to doc/validation/figures).
-#   bench/sdph_vs_dem.sh [lmp] ; PPC="1 2 3 4" TEND=0.08 OUT=dir NP=2 override;
-#   REUSE=1 keeps the runs of OUT whose log is complete, whatever their VINJ (the DEM run
-#   took 45 minutes here, at about a quarter of each core).  SDPH settles for SDPH_SETTLE (0.1 s: the pseudo-fluid bed rings at its sound
-#   speed for that long, tests/lammps/test_jet_bed.cpp), DEM for DEM_SETTLE (0.05 s); both
-#   series count time from the jump.  VTK=1 writes the gas grids (DEM every 0.02 s, SDPH every 0.01 s) for porosity maps.
+#   bench/sdph_vs_dem.sh [lmp] ; PPC="1 2 3 4" TEND=0.07 OUT=dir NP=2 override;
+#   REUSE=1 keeps the runs of OUT whose log is complete, whatever their VINJ, and the
+#   poured bed OUT/dem_bed.data (the DEM run took 15-45 minutes here); SKIP_DEM=1 runs only
+#   the SDPH spacings (no pour, no DEM run, no comparison), to run them first.  SDPH
+#   settles for SDPH_SETTLE (0.1 s: the pseudo-fluid bed rings at its sound speed for that
+#   long, tests/lammps/test_jet_bed.cpp), DEM for DEM_SETTLE (0.05 s, at U_mf from the
+#   poured bed); both series count time from the jump.  VTK=1 writes the gas grids (DEM
+#   every 0.02 s, SDPH every 0.01 s) for porosity maps.
 set -e
 here=$(cd "$(dirname "$0")/.." && pwd)
 lmp=${1:-$here/build/lmp}
 PPC=${PPC:-"1 2 3 4"}
-TEND=${TEND:-0.08}
+TEND=${TEND:-0.07}
 NP=${NP:-2}
 VINJ=${VINJ:-10}
 DEM_SETTLE=${DEM_SETTLE:-0.05}
@@ -42,13 +49,20 @@ run() {    # run LOG INPUT VARS...
 }
 vtk_dem=0 vtk_sdph=0
 [ "${VTK:-0}" = 1 ] && vtk_dem=2500
-complete log.dem || run log.dem in.dem -var settle "$DEM_SETTLE" -var thermo 250 \
-  -var series dem_bubble.txt -var vtk "$vtk_dem"
+poured() {
+  [ "${REUSE:-0}" = 1 ] && [ -s dem_bed.data ] && grep -q '^JETBED dem poured' log.pour 2>/dev/null
+}
+if [ "${SKIP_DEM:-0}" != 1 ]; then
+  poured || run log.pour in.dem -var start pour -var bed dem_bed.data
+  complete log.dem || run log.dem in.dem -var start poured -var bed dem_bed.data \
+    -var settle "$DEM_SETTLE" -var thermo 250 -var series dem_bubble.txt -var vtk "$vtk_dem"
+fi
 for p in $PPC; do
   [ "${VTK:-0}" = 1 ] && vtk_sdph=$((250 * p))
   complete "log.sdph$p" || run "log.sdph$p" in.sdph -var ppc "$p" -var settle "$SDPH_SETTLE" \
     -var thermo $((50 * p)) -var series "sdph_bubble$p.txt" -var vtk "$vtk_sdph"
 done
+[ "${SKIP_DEM:-0}" = 1 ] && exit 0
 /usr/bin/python3 "$here/bench/sdph_vs_dem.py" "$OUT" $PPC
 mkdir -p "$here/doc/validation/figures"
 cp "$OUT/sdph_vs_dem.png" "$here/doc/validation/figures/sdph_vs_dem.png"

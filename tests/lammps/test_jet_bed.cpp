@@ -3,7 +3,8 @@
 // of every grain (in.dem, 1350 GRANULAR spheres in a 3 mm periodic slab) and SDPH (in.sdph,
 // one particle per cell).  Checks what must agree between the two without a long run
 // (issue 18): before the jump the bed's weight is carried by the gas and the floor, and
-// both models inject exactly the gas that the distributor and the orifice let in.
+// both models inject exactly the gas that the distributor and the orifice let in; and the
+// DEM pour (in.dem start pour) keeps the inventory and settles into a bed that is carried.
 #include "lammps_fixture.h"
 
 #include "input.h"
@@ -28,16 +29,18 @@ double equal(LAMMPS_NS::LAMMPS *lmp, const std::string &formula)
   return lmp->input->variable->compute_equal(formula);
 }
 
-// Run examples/jet-bed/in.<model> on the reduced bed up to the jump (tend 0).
+// Run examples/jet-bed/in.<model> on the reduced bed up to the jump (tend 0); vars override
+// the reduced bed's sizes too.
 Lammps run_to_jump(const std::string &model, const std::map<std::string, std::string> &vars)
 {
   auto lmp = make_lammps(MPI_COMM_SELF);
+  std::map<std::string, std::string> all = {
+      {"width", "0.03"}, {"boxh", "0.06"}, {"hfill", "0.015"}, {"tend", "0"}, {"thermo", "125"}};
+  for (const auto &[name, value] : vars) all[name] = value;
   std::string script = "variable pot index " + source_path("potentials") + "\n" +
       "variable scene index " + source_path("examples/jet-bed/jet_bed.in") + "\n" +
-      "variable series index " + scratch_dir("jet_bed_" + model) + "/bubble.txt\n" +
-      "variable width index 0.03\nvariable boxh index 0.06\nvariable hfill index 0.015\n" +
-      "variable tend index 0\nvariable thermo index 125\n";
-  for (const auto &[name, value] : vars) script += "variable " + name + " index " + value + "\n";
+      "variable series index " + scratch_dir("jet_bed_" + model) + "/bubble.txt\n";
+  for (const auto &[name, value] : all) script += "variable " + name + " index " + value + "\n";
   commands(lmp.get(), script);
   lmp->input->file(source_path("examples/jet-bed/in." + model).c_str());
   return lmp;
@@ -90,4 +93,35 @@ TEST(JetBed, SdphBedWeightIsCarriedAndTheInjectedGasIsTheInletFlux)
   const double weight = equal(lmp.get(), "v_weight");
   EXPECT_NEAR(weight, M_PI / 6 * 2500 * kWidth * 0.015 * 9.81, 1e-9 * weight);
   expect_weight_carried_and_gas_injected(lmp.get(), 0.1, "50");
+}
+
+// DEM from a poured bed (in.dem start pour, then start poured), on a bed of 4 mm of the
+// lattice's inventory (30 x 3 x 4 = 360 grains: the pour's lattice of spacing 1.5 d holds
+// the same count, 20 x 2 x 9).  The pour must settle (r.m.s. speed under 1 mm/s) before its
+// 0.6 s limit and keep every grain through write_data and read_data; the poured bed's weight
+// is then carried by the gas and the floor, as the lattice's.  Measured: settled at the
+// first check after the pour's 0.2 s minimum, t = 0.204 s (r.m.s. speed 2.8e-5 m/s); 5 ms
+// mean of (gas + floor) / weight 1.0002 (the gas's share only 0.095: the bed fills less than
+// one 5 mm cell).  The full bed's pour (10 800 grains, 0.48 s) is too long for a test.
+TEST(JetBed, DemPouredBedKeepsTheInventoryAndIsCarried)
+{
+  const std::string bed = scratch_dir("jet_bed_pour") + "/bed.data";
+  const std::map<std::string, std::string> tiny = {{"hfill", "0.004"}, {"bed", bed}};
+  {
+    auto vars = tiny;
+    vars["start"] = "pour";
+    auto lmp = run_to_jump("dem", vars);
+    EXPECT_EQ(equal(lmp.get(), "count(all)"), 360.0);
+    EXPECT_LT(equal(lmp.get(), "v_vrms"), 1e-3);
+    EXPECT_LT(equal(lmp.get(), "time"), 0.6 - 1e-9);
+    EXPECT_NEAR(equal(lmp.get(), "zhi"), 0.06, 1e-12);    // the box cut to boxh
+  }
+  auto vars = tiny;
+  vars["start"] = "poured";
+  vars["settle"] = "0.015";
+  auto lmp = run_to_jump("dem", vars);
+  EXPECT_EQ(equal(lmp.get(), "count(all)"), 360.0);
+  const double weight = equal(lmp.get(), "v_weight");
+  EXPECT_NEAR(weight, M_PI / 6 * 2500 * kWidth * 0.004 * 9.81, 1e-9 * weight);
+  expect_weight_carried_and_gas_injected(lmp.get(), 0.015, "250");
 }
