@@ -24,8 +24,25 @@ def read_log(path):
     head = re.search(r"^JETBED model .*$", text, re.M).group(0)
     # a run stopped before the jump's print (or its log not flushed) has no such line
     dp, carried = (float(before.group(1)), float(before.group(2))) if before else (np.nan, np.nan)
+    gas = re.search(r"^JETBED \S+ before jump: .* gas/weight ([\d.eE+-]+)", text, re.M)
     return {"loops": loops, "cpu": cpu, "dp": dp, "carried": carried, "head": head,
-            "sections": sections}
+            "sections": sections, "gas": float(gas.group(1)) if gas else np.nan}
+
+
+def print_pour(out):
+    """The DEM pour of in.dem (start pour, no gas), run once: its cost and the bed."""
+    try:
+        text = open(f"{out}/log.pour").read()
+    except FileNotFoundError:
+        return
+    loops = re.findall(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps", text)
+    cpu = re.findall(r"([\d.]+)% CPU use", text)
+    bed = re.search(r"^JETBED dem poured: (.*)$", text, re.M)
+    if not loops or not bed:
+        return
+    wall, nprocs, steps = float(loops[0][0]), int(loops[0][1]), int(loops[0][2])
+    print(f"DEM pour (once, no gas): {steps} steps on {nprocs} ranks: wall {wall:.1f} s, CPU "
+          f"{wall * float(cpu[0]) / 100 * nprocs:.1f} s; {bed.group(1)}")
 
 
 def read_series(path):
@@ -73,7 +90,8 @@ def main():
     print(f"DEM: {atoms} grains, {steps} steps (logged runs) on {np_} ranks: wall {wall:.1f} s, "
           f"CPU {cpu:.1f} s ({wall_s:.0f} s wall, {cpu_s:.0f} s CPU per simulated second), "
           f"{atoms * steps / wall:.3g} grain-steps/s; dp before the jump {dem_log['dp']:.1f} Pa "
-          f"(carried/weight {dem_log['carried']:.4f}); {det_text}")
+          f"(carried/weight {dem_log['carried']:.4f}, the gas alone {dem_log['gas']:.4f}); {det_text}")
+    print_pour(out)
     print(f"DEM timing (mean over ranks): {breakdown(dem_log)}; CPU use "
           + "/".join(f"{c:.0f}%" for c in dem_log["cpu"]))
     print("DEM D_e(t): " + " ".join(f"{t:.3f}:{d:.4f}" for t, d in dem[:, :2]))
