@@ -2,9 +2,10 @@
 """Gas-fraction maps of the jet-bed runs of bench/sdph_vs_dem.sh side by side: rows DEM and
 SDPH at each PPC, columns the times after the jump.  Reads the fix fvm/gas VTK pieces
 (prefix_STEP_RANK.vti, ascii); the DEM slab's grid is averaged over its depth (y).
-Usage: jet_bed_porosity.py OUT "PPC..." "T..." PNG   (DEM: dt 8e-6 s, settle 0.05 s;
-SDPH: dt 4e-5/ppc s, settle 0.1 s, as the bench runs them)."""
+Usage: jet_bed_porosity.py OUT "PPC..." "T..." PNG   (DEM: dt 8e-6 s, settle DEM_SETTLE
+from the environment, default 0.1 s as the bench's; SDPH: dt 4e-5/ppc s, settle 0.1 s)."""
 import glob
+import os
 import re
 import sys
 
@@ -38,7 +39,8 @@ def main():
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    rows = [("CFD-DEM", f"{out}/dem_gas", lambda t: round((0.05 + t) / 8e-6))]
+    dem_settle = float(os.environ.get("DEM_SETTLE", "0.1"))
+    rows = [("CFD-DEM", f"{out}/dem_gas", lambda t: round((dem_settle + t) / 8e-6))]
     for p in ppcs:
         rows.append((f"SDPH ppc {p}", f"{out}/sdph{p}_gas",
                      lambda t, p=int(p): round((0.1 + t) / (4e-5 / p))))

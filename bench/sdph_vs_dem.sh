@@ -18,8 +18,9 @@
 #   poured bed OUT/dem_bed.data (the DEM run took 15-45 minutes here); SKIP_DEM=1 runs only
 #   the SDPH spacings (no pour, no DEM run, no comparison), to run them first.  SDPH
 #   settles for SDPH_SETTLE (0.1 s: the pseudo-fluid bed rings at its sound speed for that
-#   long, tests/lammps/test_jet_bed.cpp), DEM for DEM_SETTLE (0.05 s, at U_mf from the
-#   poured bed); both series count time from the jump.  VTK=1 writes the gas grids (DEM
+#   long, tests/lammps/test_jet_bed.cpp), DEM for DEM_SETTLE (0.1 s at U_mf from the
+#   poured bed: it is over-carried, lifts and expands, and after 0.05 s it still swung,
+#   doc/validation/dem.md); both series count time from the jump.  VTK=1 writes the gas grids (DEM
 #   every 0.02 s, SDPH every 0.01 s) for porosity maps.
 set -e
 here=$(cd "$(dirname "$0")/.." && pwd)
@@ -28,7 +29,7 @@ PPC=${PPC:-"1 2 3 4"}
 TEND=${TEND:-0.07}
 NP=${NP:-2}
 VINJ=${VINJ:-10}
-DEM_SETTLE=${DEM_SETTLE:-0.05}
+DEM_SETTLE=${DEM_SETTLE:-0.1}
 SDPH_SETTLE=${SDPH_SETTLE:-0.1}
 OUT=${OUT:-${TMPDIR:-/tmp}/sdph_vs_dem_bench}
 mkdir -p "$OUT"
