@@ -63,6 +63,9 @@ FixSDPHDt::FixSDPHDt(LAMMPS *lmp, int narg, char **arg) :
     error->all(FLERR, "fix sdph/dt: fraction must be in (0,1], not {}", arg[4]);
   dt_max = utils::numeric(FLERR, arg[5], false, lmp);
   if (!(dt_max > 0.0)) error->all(FLERR, "fix sdph/dt: dtmax must be > 0");
+  // a limit a hundred times below the largest step is a collapse (a bed crushed against a
+  // wall, a blow-up on its way): stop with the limit named rather than follow it to 1e-20 s
+  dt_min = 0.01 * dt_max;
   int iarg = 6;
   while (iarg < narg) {
     if (strcmp(arg[iarg], "dt/min") == 0) {

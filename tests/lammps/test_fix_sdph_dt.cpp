@@ -53,55 +53,105 @@ double fix_value(LAMMPS_NS::LAMMPS *lmp, const std::string &id, int n)
 // timestep and the pair's limit of its force computation before the reset.  Measured: the
 // timestep went from 5e-5 to 1.2e-4 s (the cap) after the first interval and stayed there (the
 // column's limit 1.55e-4 s); the injected gas matched to 1.6e-15.
-TEST(FixSDPHDt, TimestepFollowsTheLimitBetweenGasSteps)
+namespace {
+
+struct StepRecord {
+  long step;
+  double dt, limit;    // the step's timestep, the smallest limit of its force computation
+};
+
+// Runs 160 steps of `scene` with fix sdph/dt 4 0.8 1.2e-4 and checks, interval by interval,
+// the timestep against 0.8 x the pair's smallest limit of the interval before, the clock against
+// the sum of the steps and the injected gas against the gas steps' time.  Returns the records.
+std::vector<StepRecord> check_adaptive_run(const std::string &scene, const std::string &name)
 {
-  const std::string file = scratch_dir("sdph_dt") + "/steps.txt";
+  const std::string file = scratch_dir(name) + "/steps.txt";
   auto lmp = make_lammps();
   commands(lmp.get(),
-           column("variable dtnow equal dt\nvariable limit equal f_int[3]\n"
-                  "fix p all print 1 \"$(step) ${dtnow} ${limit}\" file " +
-                  file + " screen no\nfix adapt all sdph/dt 4 0.8 1.2e-4\nrun 160"));
+           scene +
+               "variable dtnow equal dt\nvariable limit equal f_int[3]\n"
+               "fix p all print 1 \"$(step) ${dtnow} ${limit}\" file " +
+               file + " screen no\nfix adapt all sdph/dt 4 0.8 1.2e-4\nrun 160");
   std::FILE *in = std::fopen(file.c_str(), "r");
-  ASSERT_NE(in, nullptr);
+  EXPECT_NE(in, nullptr);
+  if (!in) return {};
   char line[256];
-  std::vector<std::array<double, 3>> rows;    // step, dt of the step, limit
+  std::vector<StepRecord> rows;
   while (std::fgets(line, sizeof line, in)) {
-    std::array<double, 3> r{};
+    double r[3];
     // the setup's line (step 0) is not a step
-    if (std::sscanf(line, "%lf %lf %lf", &r[0], &r[1], &r[2]) == 3 && r[0] > 0) rows.push_back(r);
+    if (std::sscanf(line, "%lf %lf %lf", &r[0], &r[1], &r[2]) == 3 && r[0] > 0)
+      rows.push_back({std::lround(r[0]), r[1], r[2]});
   }
   std::fclose(in);
-  ASSERT_EQ(rows.size(), 160u);
-  double time = 0.0, smallest = INFINITY, expected = rows[0][1];
+  EXPECT_EQ(rows.size(), 160u);
+  double time = 0.0, smallest = INFINITY, expected = rows.empty() ? 0.0 : rows[0].dt;
   int checked = 0;
   for (const auto &r : rows) {
-    const long step = std::lround(r[0]);
-    EXPECT_NEAR(r[1], expected, 1e-15) << "step " << step;
-    time += r[1];
-    smallest = std::fmin(smallest, r[2]);
-    if (step % 4 == 3) {    // the end of an interval: the next one's timestep
+    EXPECT_NEAR(r.dt, expected, 1e-15) << "step " << r.step;
+    time += r.dt;
+    smallest = std::fmin(smallest, r.limit);
+    if (r.step % 4 == 3) {    // the end of an interval: the next one's timestep
       expected = std::fmin(1.2e-4, 0.8 * smallest);
       smallest = INFINITY;
       checked++;
     }
   }
+  EXPECT_EQ(checked, 40);
   const auto *u = lmp->update;
   const double elapsed = u->atime + (u->ntimestep - u->atimestep) * u->dt;
-  const double injected = fix_value(lmp.get(), "gas", 1);
   // the gas steps (steps 2, 4, ..., 160) each cover their own step and the next: from step 2
   // to step 161, the particles' steps 1 to 160 shifted by one
-  const double gas_time = time - rows[0][1] + u->dt;
+  const double gas_time = time - (rows.empty() ? 0.0 : rows[0].dt) + u->dt;
+  const double injected = fix_value(lmp.get(), "gas", 1);
   const double flux = 1.225 * 0.12 * 0.057;
-  std::printf("[ sdph/dt ] timestep %.4g s at the start, %.4g s now (limit %.4g s), %g changes; "
-              "time %.6g s (clock %.6g s); injected gas %.10g kg vs flux x time %.10g kg "
-              "(rel %.1e)\n",
-              rows[0][1], u->dt, rows.back()[2], fix_value(lmp.get(), "adapt", 1), time, elapsed,
-              injected, flux * gas_time, std::fabs(injected / (flux * gas_time) - 1.0));
-  EXPECT_EQ(checked, 40);
+  std::printf("[ sdph/dt %s ] timestep %.4g s at the start, %.4g s now, %g changes; time %.6g s "
+              "(clock %.6g s); injected gas %.10g kg vs flux x gas time %.10g kg (rel %.1e)\n",
+              name.c_str(), rows.empty() ? 0.0 : rows[0].dt, u->dt,
+              fix_value(lmp.get(), "adapt", 1), time, elapsed, injected, flux * gas_time,
+              std::fabs(injected / (flux * gas_time) - 1.0));
   EXPECT_NEAR(elapsed, time, 1e-12 * time);
-  EXPECT_GT(time, 160 * 5.5e-5) << "the timestep never grew from its start 5e-5 s";
   EXPECT_NEAR(injected, flux * gas_time, 1e-9 * flux * gas_time);
   EXPECT_GE(fix_value(lmp.get(), "adapt", 1), 1.0);    // changes of this run
+  return rows;
+}
+
+}    // namespace
+
+// Over 40 intervals of 4 steps (one run) the timestep is, interval by interval, 0.8 of the
+// smallest limit of the interval before (capped at 1.2e-4 s), set only on multiples of 4, and
+// the simulated time is the sum of the steps.  The gas injected through the inlet (0.12 m/s over
+// the 0.057 m width, rho_g 1.225) equals the flux times the gas steps' time, which is that sum
+// shifted by one step: each gas step of 2 dt covers two particle steps of one timestep.  A fix
+// print defined before fix sdph/dt records each step's timestep and the limits of its force
+// computation before the reset.  Measured: the timestep went from 5e-5 to 1.2e-4 s (the cap)
+// after the first interval and stayed there (the column's limit 1.55e-4 s); the injected gas
+// matched to 1.6e-15.
+TEST(FixSDPHDt, TimestepFollowsTheLimitBetweenGasSteps)
+{
+  const auto rows = check_adaptive_run(column(""), "sdph_dt");
+  ASSERT_FALSE(rows.empty());
+  EXPECT_GT(rows.back().dt, 1.1e-4) << "the timestep never grew from its start 5e-5 s";
+}
+
+// The column thrown up at 2 m/s against a stiff repulsive lid one spacing above its top row is
+// crushed: the pair's limit collapses (measured without dt/min: to 1.9e-23 s by step 154, then
+// a non-finite density).  The default dt/min, dtmax/100, stops the run first with the limit named.
+TEST(FixSDPHDt, CollapsingLimitStopsAtTheDefaultDtMin)
+{
+  auto lmp = make_lammps();
+  const std::string message = error_message([&] {
+    commands(lmp.get(),
+             column("fix lid grains wall/penalty yhi $(35.5*0.0057) h 0.00855 normal repulsive "
+                    "stiffness 2000 dt/check warn\nvelocity grains set 0 2 0\n"
+                    "pair_style sdph/ktgf $(1.5*0.0057) kernel wendland dt/check warn\n"
+                    "fix adapt all sdph/dt 4 0.8 1.2e-4\nrun 160"));
+  });
+  std::printf("[ sdph/dt collapse ] %s\n", message.c_str());
+  EXPECT_NE(message.find("fix sdph/dt: the time-step limit of pair sdph/ktgf fell to"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("below dt/min 1.2e-06 s"), std::string::npos) << message;
 }
 
 TEST(FixSDPHDt, BadInputGivesNamedErrors)
