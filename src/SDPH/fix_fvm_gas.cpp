@@ -866,6 +866,31 @@ bool FixFVMGas::couple_between_gas_steps(bool allow_solve, bool gas_step) const
   return allow_solve && !gas_step && set.nevery > 1 && !energy_eq;
 }
 
+// The drag and pressure-gradient force K'(v_g - v*) - V_s grad P on atom i and its phi_gs
+// (T1-24), added to the atom, stored for a re-application and summed into fsum: on a gas step
+// with the gas of this step, between gas steps with the atom's stored coupling state.
+void FixFVMGas::add_coupling_force(int i, double k, const double *ug, const double *vstar,
+                                   double vs, const double *gradp, double beta, const AtomArrays &a,
+                                   double fsum[3])
+{
+  const int dim = domain->dimension;
+  for (int d = 0; d < dim; d++) {
+    const double fd = sdph::coupling_force(k, ug[d], vstar[d], vs, gradp[d]);
+    if (!std::isfinite(fd))
+      error->one(FLERR, "fix fvm/gas: non-finite coupling force on atom {} at step {}",
+                 atom->tag[i], update->ntimestep);
+    a.f[i][d] += fd;
+    fsum[d] += fd;
+    stored[i][kForceX + d] = fd;
+  }
+  for (int d = dim; d < 3; d++) stored[i][kForceX + d] = 0.0;
+  stored[i][kThetaSource] = 0.0;
+  if (!a.is_dem(i)) {
+    stored[i][kThetaSource] = sdph::drag_fluctuation_theta_rate(beta, a.theta[i], atom->rho[i]);
+    a.dtheta[i] += stored[i][kThetaSource];
+  }
+}
+
 // The coupling force of a step between gas steps from each atom's stored coupling state; an
 // atom without one (added since the last gas step, or read from a restart file) gets it from
 // the frozen gas fields, as on a gas step.
@@ -876,25 +901,14 @@ void FixFVMGas::apply_stored_coupling(const AtomArrays &a)
   double fsum[3] = {0.0, 0.0, 0.0};
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(a.mask[i] & groupbit)) continue;
-    double *st = stored[i];
+    const double *st = stored[i];
     if (st[kHaveCouplingState] == 0.0) continue;
     const double k = sdph::partially_eliminated_drag(st[kDrag], dt, a.rmass[i]);
-    for (int d = 0; d < dim; d++) {
-      const double vstar = sdph::predicted_velocity(a.v[i][d], a.f[i][d], a.rmass[i], dt);
-      const double fd = sdph::coupling_force(k, st[kGasVelocityX + d], vstar, st[kSolidsVolume],
-                                             st[kPressureGradientX + d]);
-      if (!std::isfinite(fd))
-        error->one(FLERR, "fix fvm/gas: non-finite coupling force on atom {} at step {}",
-                   atom->tag[i], update->ntimestep);
-      a.f[i][d] += fd;
-      fsum[d] += fd;
-      st[kForceX + d] = fd;
-    }
-    st[kThetaSource] = 0.0;
-    if (!a.is_dem(i)) {
-      st[kThetaSource] = sdph::drag_fluctuation_theta_rate(st[kBeta], a.theta[i], atom->rho[i]);
-      a.dtheta[i] += st[kThetaSource];
-    }
+    double vstar[3] = {0.0, 0.0, 0.0};
+    for (int d = 0; d < dim; d++)
+      vstar[d] = sdph::predicted_velocity(a.v[i][d], a.f[i][d], a.rmass[i], dt);
+    add_coupling_force(i, k, st + kGasVelocityX, vstar, st[kSolidsVolume], st + kPressureGradientX,
+                       st[kBeta], a, fsum);
   }
   const std::size_t npc = make_stencils(a, true);
   if (npc == 0) {
@@ -1167,30 +1181,16 @@ void FixFVMGas::apply_to_particles(std::size_t npc, bool allow_solve, const Atom
     double ug[3], gradp[3];
     sdph::fvm::interpolate_faces(b, pc.st, s.u, ug);
     sdph::fvm::interpolate_face_means(b, pc.st, pressure_gradient, gradp);
-    for (int d = 0; d < dim; d++) {
-      const double fd = sdph::coupling_force(pc.k, ug[d], pc.vstar[d], pc.vs, gradp[d]);
-      if (!std::isfinite(fd))
-        error->one(FLERR, "fix fvm/gas: non-finite coupling force on atom {} at step {}",
-                   atom->tag[i], update->ntimestep);
-      a.f[i][d] += fd;
-      fsum[d] += fd;
-      stored[i][kForceX + d] = fd;
-      stored[i][kGasVelocityX + d] = ug[d];
-      stored[i][kPressureGradientX + d] = gradp[d];
+    add_coupling_force(i, pc.k, ug, pc.vstar, pc.vs, gradp, pc.beta, a, fsum);
+    // the coupling state the steps up to the next gas step use (every N > 1)
+    for (int d = 0; d < 3; d++) {
+      stored[i][kGasVelocityX + d] = d < dim ? ug[d] : 0.0;
+      stored[i][kPressureGradientX + d] = d < dim ? gradp[d] : 0.0;
     }
-    for (int d = dim; d < 3; d++)
-      stored[i][kForceX + d] = stored[i][kGasVelocityX + d] = stored[i][kPressureGradientX + d] =
-          0.0;
     stored[i][kDrag] = pc.kfull;
     stored[i][kBeta] = pc.beta;
     stored[i][kSolidsVolume] = pc.vs;
     stored[i][kHaveCouplingState] = 1.0;
-    stored[i][kThetaSource] = 0.0;
-    if (!a.is_dem(i)) {
-      stored[i][kThetaSource] =
-          sdph::drag_fluctuation_theta_rate(pc.beta, a.theta[i], atom->rho[i]);
-      a.dtheta[i] += stored[i][kThetaSource];
-    }
     const double heat_prev = stored[i][kHeat];
     stored[i][kHeat] = 0.0;
     if (energy_eq) {

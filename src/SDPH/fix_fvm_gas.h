@@ -206,6 +206,8 @@ class FixFVMGas : public Fix {
   void couple(bool allow_solve);
   bool couple_between_gas_steps(bool allow_solve, bool gas_step) const;
   void apply_stored_coupling(const AtomArrays &a);
+  void add_coupling_force(int i, double k, const double *ug, const double *vstar, double vs,
+                          const double *gradp, double beta, const AtomArrays &a, double fsum[3]);
   std::size_t make_stencils(const AtomArrays &a, bool only_without_state = false);
   void deposit_gas_fraction(std::size_t npc);
   void interpolate_gas_state(std::size_t npc, const sdph::fvm::FaceFields &u_gas,

@@ -51,7 +51,7 @@ const double kInfinity = std::numeric_limits<double>::infinity();
 
 FixSDPHDt::FixSDPHDt(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), every(1), fraction(0.0), dt_max(0.0), dt_min(0.0),
-    smallest_limit(kInfinity), last_reset_limit(kInfinity), resets(0)
+    smallest_limit(kInfinity), last_reset_limit(kInfinity), resets(0), limit(nullptr)
 {
   if (narg < 6)
     error->all(FLERR,
@@ -102,7 +102,8 @@ const double *FixSDPHDt::pair_limit() const
 // N a multiple of every fix fvm/gas's every: a gas step is `every` particle steps of one dt
 void FixSDPHDt::init()
 {
-  if (!pair_limit()) error->all(FLERR, "fix sdph/dt: needs pair_style sdph/ktgf");
+  limit = pair_limit();    // once per run: the pair may be redefined between runs
+  if (!limit) error->all(FLERR, "fix sdph/dt: needs pair_style sdph/ktgf");
   for (int i = 0; i < modify->nfix; i++) {
     auto *gas = dynamic_cast<FixFVMGas *>(modify->fix[i]);
     if (gas && every % gas->gas_every() != 0)
@@ -116,7 +117,7 @@ void FixSDPHDt::init()
 // the limit of the setup's force computation starts the first interval
 void FixSDPHDt::setup(int)
 {
-  smallest_limit = *pair_limit();
+  smallest_limit = *limit;
   resets = 0;
 }
 
@@ -124,7 +125,7 @@ void FixSDPHDt::setup(int)
 // where the gas steps also fall), the timestep of the next interval
 void FixSDPHDt::end_of_step()
 {
-  smallest_limit = std::min(smallest_limit, *pair_limit());
+  smallest_limit = std::min(smallest_limit, *limit);
   if ((update->ntimestep + 1) % every != 0) return;
   const double dt = sdph::adaptive_time_step(smallest_limit, fraction, dt_max);
   if (dt < dt_min)

@@ -51,6 +51,7 @@ class FixSDPHDt : public Fix {
   double smallest_limit;      // the pair's smallest limit since the last reset
   double last_reset_limit;    // the smallest limit of the last reset's interval
   bigint resets;              // timestep changes in this run
+  const double *limit;        // the pair's time-step limit (global), found in init
   const double *pair_limit() const;
   void reset_timestep(double dt);
 };
