@@ -18,9 +18,9 @@
 
 /* ----------------------------------------------------------------------
    SDPH package for LAMMPS: fix sdph/dt (doc/fix_sdph_dt.rst).  The pair's limit (sound and
-   diffusion, PHYSICS.md section 2) is already reduced over the ranks; this fix keeps its
-   smallest value over each interval of N steps and, at the end of the interval, sets the
-   timestep of the next one.  The timestep changes only between intervals, so that with N a
+   diffusion, PHYSICS.md section 2) and the repulsive walls' (section 9) are already reduced
+   over the ranks; this fix keeps their smallest value over each interval of N steps and, at
+   the end of the interval, sets the timestep of the next one.  The timestep changes only between intervals, so that with N a
    multiple of fix fvm/gas's every a gas step of `every` x dt covers particle steps of one
    timestep.
 ------------------------------------------------------------------------- */
@@ -28,6 +28,7 @@
 #include "fix_sdph_dt.h"
 
 #include "fix_fvm_gas.h"
+#include "fix_wall_penalty.h"
 #include "lammps_compat.h"
 #include "sdph_time_step.h"
 
@@ -104,7 +105,11 @@ void FixSDPHDt::init()
 {
   limit = pair_limit();    // once per run: the pair may be redefined between runs
   if (!limit) error->all(FLERR, "fix sdph/dt: needs pair_style sdph/ktgf");
+  walls.clear();
   for (int i = 0; i < modify->nfix; i++) {
+    // a particle thrown against a repulsive wall meets a stiffer limit than the pair's (the
+    // jet bed's lid): followed too, so that the run slows down instead of blowing up
+    if (auto *wall = dynamic_cast<FixWallPenalty *>(modify->fix[i])) walls.push_back(wall);
     auto *gas = dynamic_cast<FixFVMGas *>(modify->fix[i]);
     if (gas && every % gas->gas_every() != 0)
       error->all(FLERR,
@@ -117,23 +122,41 @@ void FixSDPHDt::init()
 // the limit of the setup's force computation starts the first interval
 void FixSDPHDt::setup(int)
 {
-  smallest_limit = *limit;
+  smallest_limit = kInfinity;
+  follow_limits();
   resets = 0;
+}
+
+// the smallest of this step's limits joins the interval's (walls defined after this fix
+// have theirs of the setup only from the first step on)
+void FixSDPHDt::follow_limits()
+{
+  if (*limit < smallest_limit) {
+    smallest_limit = *limit;
+    smallest_source = "pair sdph/ktgf";
+  }
+  for (auto *wall : walls) {
+    const double wall_limit = wall->time_step_limit();
+    if (wall_limit < smallest_limit) {
+      smallest_limit = wall_limit;
+      smallest_source = std::string("fix wall/penalty ") + wall->id;
+    }
+  }
 }
 
 // every step: the smallest limit; at the end of an interval (the next step a multiple of N,
 // where the gas steps also fall), the timestep of the next interval
 void FixSDPHDt::end_of_step()
 {
-  smallest_limit = std::min(smallest_limit, *limit);
+  follow_limits();
   if ((update->ntimestep + 1) % every != 0) return;
   const double dt = sdph::adaptive_time_step(smallest_limit, fraction, dt_max);
   if (dt < dt_min)
     error->all(FLERR,
-               "fix sdph/dt: the time-step limit of pair sdph/ktgf fell to {:.4g} s on the steps "
-               "up to {}, so the timestep would be {:.4g} s, below dt/min {:.4g} s (a bed "
-               "compressed far beyond its packing: see the pair's time-step limit)",
-               smallest_limit, update->ntimestep, dt, dt_min);
+               "fix sdph/dt: the time-step limit of {} fell to {:.4g} s on the steps up to {}, "
+               "so the timestep would be {:.4g} s, below dt/min {:.4g} s (a bed compressed far "
+               "beyond its packing: see that style's time-step limit)",
+               smallest_source, smallest_limit, update->ntimestep, dt, dt_min);
   last_reset_limit = smallest_limit;
   smallest_limit = kInfinity;
   if (dt != update->dt) reset_timestep(dt);

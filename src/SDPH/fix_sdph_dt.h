@@ -18,7 +18,8 @@
 
 /* ----------------------------------------------------------------------
    SDPH package for LAMMPS: fix sdph/dt, the timestep reset every N steps to a fraction of
-   pair sdph/ktgf's time-step limit (doc/fix_sdph_dt.rst), as fix dt/reset does for MD.
+   the smallest time-step limit of pair sdph/ktgf and of the repulsive fix wall/penalty walls
+   (doc/fix_sdph_dt.rst), as fix dt/reset does for MD.
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -32,7 +33,12 @@ FixStyle(sdph/dt,FixSDPHDt);
 
 #include "fix.h"
 
+#include <string>
+#include <vector>
+
 namespace LAMMPS_NS {
+
+class FixWallPenalty;
 
 class FixSDPHDt : public Fix {
  public:
@@ -45,14 +51,17 @@ class FixSDPHDt : public Fix {
   double compute_vector(int) override;
 
  private:
-  int every;                  // reset the timestep on steps that are multiples of it
-  double fraction, dt_max;    // dt = min(dt_max, fraction x limit)
-  double dt_min;              // below: the run stops (a collapse of the limit)
-  double smallest_limit;      // the pair's smallest limit since the last reset
-  double last_reset_limit;    // the smallest limit of the last reset's interval
-  bigint resets;              // timestep changes in this run
-  const double *limit;        // the pair's time-step limit (global), found in init
+  int every;                              // reset the timestep on steps that are multiples of it
+  double fraction, dt_max;                // dt = min(dt_max, fraction x limit)
+  double dt_min;                          // below: the run stops (a collapse of the limit)
+  double smallest_limit;                  // the smallest limit since the last reset
+  std::string smallest_source;            // whose: "pair sdph/ktgf" or "fix wall/penalty ID"
+  double last_reset_limit;                // the smallest limit of the last reset's interval
+  bigint resets;                          // timestep changes in this run
+  const double *limit;                    // the pair's time-step limit (global), found in init
+  std::vector<FixWallPenalty *> walls;    // every fix wall/penalty (a limit when repulsive)
   const double *pair_limit() const;
+  void follow_limits();
   void reset_timestep(double dt);
 };
 

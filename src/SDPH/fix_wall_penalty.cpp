@@ -63,7 +63,7 @@ int face_index(const char *word)
 
 FixWallPenalty::FixWallPenalty(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), h_keyword(0.0), noslip(true), eps_t_given(false), stiffness_given(false),
-    local_stiffness(false), up{0.0, 0.0, 0.0}, gravity(0.0), top(0.0), dt_check(DtCheck::WARN),
+    local_stiffness(false), up{0.0, 0.0, 0.0}, gravity(0.0), top(0.0), dt_check(DtCheck::ERROR),
     dt_limit(0.0), dt_reported(false), dt_warned(false), clock_time(0.0), clock_step(0),
     beyond_local(0.0), beyond_all(0.0), reduced(false), dissipated_local(0.0), kick_fraction(1.0)
 {
@@ -448,11 +448,12 @@ void FixWallPenalty::post_force(int vflag)
     // velocity vb at the contact, del = vector from the wall point to the atom).
     auto apply = [&](size_t w, const double n[3], double d, const double vb[3],
                      const double del[3]) {
+      const double vrel[3] = {v[i][0] - vb[0], v[i][1] - vb[1], v[i][2] - vb[2]};
       if (repulsive) {
-        const double rate = wp::repulsion_spring_rate(d, params.h, atom_params.stiffness);
+        const double approach = -(vrel[0] * n[0] + vrel[1] * n[1] + vrel[2] * n[2]);
+        const double rate = wp::repulsion_limit_rate(d, params.h, atom_params.stiffness, approach);
         if (rate > stiffest_local.rate) stiffest_local = {rate, d, atom_params.stiffness};
       }
-      const double vrel[3] = {v[i][0] - vb[0], v[i][1] - vb[1], v[i][2] - vb[2]};
       double a[3];
       if (!wp::wall_acceleration(vrel, n, d, dt, atom_params, a)) return;
       const double fw[3] = {m * a[0], m * a[1], m * a[2]};
@@ -562,17 +563,23 @@ void FixWallPenalty::check_time_step()
       "fix wall/penalty: timestep {} exceeds the time-step limit {} of the repulsion (K = {} "
       "m2/s2, stiffest contact at {} h) on step {}",
       update->dt, limit, contact[1], contact[0] / params.h, update->ntimestep);
-  if (dt_check == DtCheck::ERROR) error->all(FLERR, excess + "; use a smaller timestep");
+  if (dt_check == DtCheck::ERROR)
+    error->all(FLERR, excess + "; use a smaller timestep, or fix sdph/dt to follow the limit");
   dt_warned = true;
   if (comm->me == 0)
     error->warning(FLERR, excess + "; the steps over the limit are counted at the end of the run");
+}
+
+double FixWallPenalty::time_step_limit() const
+{
+  return dt_limit > 0.0 ? dt_limit : std::numeric_limits<double>::infinity();
 }
 
 // the count of steps over the repulsion's time-step limit, once per run
 void FixWallPenalty::post_run()
 {
   if (dt_tally.steps_over() > 0 && comm->me == 0)
-    utils::logmesg(lmp, "fix wall/penalty: {}\n", dt_tally.summary(update->dt));
+    utils::logmesg(lmp, "fix wall/penalty: {}\n", dt_tally.summary());
   dt_tally.clear();
 }
 

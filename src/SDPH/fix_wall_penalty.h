@@ -54,6 +54,9 @@ class FixWallPenalty : public Fix {
   double compute_vector(int) override;
   void write_restart(FILE *) override;
   void restart(char *) override;
+  // the repulsion's time-step limit of the last force computation (the same on all ranks);
+  // infinite without a repulsive contact (fix sdph/dt follows it)
+  double time_step_limit() const;
 
  private:
   struct Wall {
@@ -80,7 +83,7 @@ class FixWallPenalty : public Fix {
   DtCheck dt_check;       // what a timestep above the repulsion's limit does
   double dt_limit;        // time-step limit of the repulsion, last step (0: none)
   struct Contact {        // the stiffest contact of the repulsion, this rank and step
-    double rate = 0.0;    // spring rate k(d) [1/s^2]
+    double rate = 0.0;    // 1 / dt_wall^2: the spring rate k(d), or (u_a / d)^2 [1/s^2]
     double distance = 0.0;
     double stiffness = 0.0;    // its K
   };

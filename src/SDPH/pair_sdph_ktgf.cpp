@@ -1092,7 +1092,7 @@ std::string PairSDPHKTGF::limiting_atom_text()
 std::string PairSDPHKTGF::time_step_excess_summary() const
 {
   if (time_step_tally.steps_over() == 0) return "";
-  return "pair sdph/ktgf: " + time_step_tally.summary(update->dt);
+  return "pair sdph/ktgf: " + time_step_tally.summary();
 }
 
 void PairSDPHKTGF::report_time_step_excess()

@@ -11,6 +11,8 @@ bool TimeStepTally::record(double dt, double limit, long long step)
   checked++;
   if (!(dt > limit)) return false;
   over++;
+  dt_lo = std::min(dt_lo, dt);
+  dt_hi = std::max(dt_hi, dt);
   if (limit < smallest) {
     smallest = limit;
     smallest_step = step;
@@ -18,13 +20,17 @@ bool TimeStepTally::record(double dt, double limit, long long step)
   return true;
 }
 
-std::string TimeStepTally::summary(double dt) const
+std::string TimeStepTally::summary() const
 {
-  char text[256];
+  char timestep[80], text[320];
+  if (dt_lo == dt_hi)
+    std::snprintf(timestep, sizeof timestep, "%.6g s", dt_hi);
+  else
+    std::snprintf(timestep, sizeof timestep, "(%.6g to %.6g s)", dt_lo, dt_hi);
   std::snprintf(text, sizeof text,
-                "the timestep %.6g s exceeded the time-step limit in %lld of the %lld force "
+                "the timestep %s exceeded the time-step limit in %lld of the %lld force "
                 "computations of this run (smallest limit %.6g s, on step %lld)",
-                dt, over, checked, smallest, smallest_step);
+                timestep, over, checked, smallest, smallest_step);
   return text;
 }
 
@@ -33,6 +39,8 @@ void TimeStepTally::clear()
   over = checked = 0;
   smallest_step = -1;
   smallest = std::numeric_limits<double>::infinity();
+  dt_lo = std::numeric_limits<double>::infinity();
+  dt_hi = 0.0;
 }
 
 double adaptive_time_step(double smallest_limit, double fraction, double dt_max)

@@ -16,13 +16,16 @@ class TimeStepTally {
   bool record(double dt, double limit, long long step);
   long long steps_over() const { return over; }
   // "the timestep 5e-05 s exceeded the time-step limit in 3 of the 100 force computations
-  // of this run (smallest limit 3.3e-05 s, on step 12)"
-  std::string summary(double dt) const;
+  // of this run (smallest limit 3.3e-05 s, on step 12)"; with a timestep that changed during
+  // the run (fix sdph/dt) the range of the timesteps of those computations: "the timestep
+  // (4e-05 to 6e-05 s) exceeded ..."
+  std::string summary() const;
   void clear();
 
  private:
   long long over = 0, checked = 0, smallest_step = -1;
   double smallest = std::numeric_limits<double>::infinity();
+  double dt_lo = std::numeric_limits<double>::infinity(), dt_hi = 0.0;    // of the excesses
 };
 
 // The timestep of an adaptive run (fix sdph/dt): `fraction` of the smallest stability limit

@@ -115,10 +115,18 @@ namespace wall_penalty {
     return stiffness / (h * h) * (repulsion_shape(q) + minus_q_slope) / (q * q);
   }
 
-  double repulsion_time_step_limit(double d, double h, double stiffness)
+  double repulsion_limit_rate(double d, double h, double stiffness, double approach_speed)
   {
     const double k = repulsion_spring_rate(d, h, stiffness);
-    return k > 0.0 ? 1.0 / std::sqrt(k) : std::numeric_limits<double>::infinity();
+    if (k == 0.0) return 0.0;    // beyond the repulsion's reach (or beyond the wall)
+    const double crossing = std::max(approach_speed, 0.0) / d;
+    return std::max(k, crossing * crossing);
+  }
+
+  double repulsion_time_step_limit(double d, double h, double stiffness, double approach_speed)
+  {
+    const double rate = repulsion_limit_rate(d, h, stiffness, approach_speed);
+    return rate > 0.0 ? 1.0 / std::sqrt(rate) : std::numeric_limits<double>::infinity();
   }
 
   bool wall_acceleration(const double v[3], const double n[3], double d, double dt,

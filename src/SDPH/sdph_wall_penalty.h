@@ -90,7 +90,15 @@ namespace wall_penalty {
   // Time-step limit of the repulsion: leap-frog and velocity Verlet follow an oscillation
   // of frequency omega = sqrt(k) stably for omega dt < 2; the limit is half of that,
   //   dt_wall = 1 / sqrt(k(d))   (about six steps per period).  Infinite where k = 0.
-  double repulsion_time_step_limit(double d, double h, double stiffness);
+  // For a particle approaching the wall at the normal speed u_a > 0 (within 2h), also the time
+  // d / u_a it takes to reach the wall at that speed: k(d) grows without bound as d -> 0, so a
+  // fast particle's limit can fall by more than half in one step, faster than a timestep that
+  // follows it (fix sdph/dt) can; with d / u_a a step covers at most its fraction of the gap
+  // (the advection part of the pair's limit, PHYSICS.md section 2, for the wall).
+  double repulsion_time_step_limit(double d, double h, double stiffness,
+                                   double approach_speed = 0.0);
+  // the same as a rate, 1 / dt_wall^2 (0: no limit): max(k(d), (u_a / d)^2)
+  double repulsion_limit_rate(double d, double h, double stiffness, double approach_speed);
 
   // K tied to the bed, so that it needs no tuning: Monaghan & Kajtar take K = g D for fluid
   // of depth D at rest in a tank.  Here D = H + 2h, H the extent of the particles along

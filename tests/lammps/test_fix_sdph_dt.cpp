@@ -15,6 +15,8 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -152,6 +154,95 @@ TEST(FixSDPHDt, CollapsingLimitStopsAtTheDefaultDtMin)
             std::string::npos)
       << message;
   EXPECT_NE(message.find("below dt/min 1.2e-06 s"), std::string::npos) << message;
+}
+
+// One SDPH particle thrown at 12 m/s onto a soft repulsive floor (K = 1 m2/s2, the K = g (H +
+// 2h) of a 0.1 m bed): it comes within about 0.01 h of the floor, where the wall's limit (the
+// spring's, and the time d / u_a to reach the wall) is 5e-5 s against the pair's 1.6e-4 s.  With
+// the fixed step 1e-4 s, inside the pair's limit, the floor stops the run (its dt/check error,
+// the default, names fix sdph/dt as a remedy).  With fix sdph/dt 1 0.5 1e-4 the timestep follows
+// the wall's limit down (measured to 2.5e-5 s), no step exceeds it (the wall counts none), and
+// the particle turns back short of the floor (closest 7.7e-5 m; 7.1e-5 m with a fixed 1e-5 s).
+TEST(FixSDPHDt, TimestepFollowsARepulsiveWallsLimit)
+{
+  auto scene = [](const std::string &extra) {
+    return std::string(R"(units si
+dimension 2
+atom_style sdph
+boundary p f p
+atom_modify map array
+region box block 0 0.0171 0 0.1 -0.5 0.5 units box
+create_box 1 box
+create_atoms 1 single 0.00855 0.03 0 units box
+set_sdph all mass $(0.55*3060*0.0057^2) rho $(0.55*3060) dmean 285e-6 theta 0 temp 300
+pair_style sdph/ktgf 0.00855 kernel wendland
+pair_coeff * * 3060 0.9 30 0.63 840 1.0
+fix int all sdph
+fix g all gravity 9.81 vector 0 -1 0
+fix floor all wall/penalty ylo EDGE normal repulsive stiffness 1
+fix 2d all enforce2d
+velocity all set 0 -12 0 units box
+timestep 1e-4
+variable dtnow equal dt
+variable wall equal f_floor[5]
+variable pair equal f_int[3]
+variable low equal bound(all,ymin)
+thermo 0
+)") + extra;
+  };
+  {
+    auto lmp = make_lammps();
+    const std::string message = error_message([&] {
+      commands(lmp.get(), scene("run 600"));
+    });
+    EXPECT_NE(message.find("fix wall/penalty: timestep 0.0001 exceeds the time-step limit"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("or fix sdph/dt to follow the limit"), std::string::npos) << message;
+  }
+  const std::string dir = scratch_dir("sdph_dt_wall");
+  auto lmp = make_lammps(MPI_COMM_WORLD, {"-log", dir + "/log.lammps"});
+  commands(lmp.get(),
+           scene("fix p all print 1 \"$(step) ${dtnow} ${wall} ${pair} ${low}\" file " + dir +
+                 "/steps.txt screen no\nfix adapt all sdph/dt 1 0.5 1e-4\n"
+                 "run 600"));
+  std::FILE *in = std::fopen((dir + "/steps.txt").c_str(), "r");
+  ASSERT_NE(in, nullptr);
+  char line[256];
+  double smallest_dt = INFINITY, smallest_wall = INFINITY, smallest_pair = INFINITY,
+         lowest = INFINITY;
+  int rows = 0, in_reach = 0;
+  while (std::fgets(line, sizeof line, in)) {
+    double r[5];
+    if (std::sscanf(line, "%lf %lf %lf %lf %lf", &r[0], &r[1], &r[2], &r[3], &r[4]) != 5 ||
+        r[0] <= 0)
+      continue;
+    rows++;
+    smallest_dt = std::fmin(smallest_dt, r[1]);
+    if (r[2] > 0) {    // 0: no atom within 2h of the floor
+      in_reach++;
+      smallest_wall = std::fmin(smallest_wall, r[2]);
+    }
+    smallest_pair = std::fmin(smallest_pair, r[3]);
+    lowest = std::fmin(lowest, r[4]);
+  }
+  std::fclose(in);
+  std::printf("[ sdph/dt wall ] %d steps (%d within reach of the floor): smallest timestep %.3g "
+              "s, smallest limits: wall %.3g s, pair %.3g s; closest approach %.3g m\n",
+              rows, in_reach, smallest_dt, smallest_wall, smallest_pair, lowest);
+  EXPECT_EQ(rows, 600);
+  EXPECT_GT(in_reach, 10);
+  EXPECT_LT(smallest_wall, 0.5 * smallest_pair) << "the scene does not make the wall bind";
+  EXPECT_LT(smallest_dt, 0.6 * smallest_wall) << "the timestep did not follow the wall";
+  EXPECT_GT(lowest, 0.0) << "through the floor";
+  EXPECT_LT(lowest, 0.02 * 0.00855) << "a close approach";
+  EXPECT_EQ(fix_value(lmp.get(), "floor", 3), 0.0) << "atoms beyond the floor";
+  lmp.reset();    // closes the log
+  std::ifstream log(dir + "/log.lammps");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text.find("fix wall/penalty: the timestep"), std::string::npos)
+      << "steps over the wall's limit";
+  EXPECT_NE(text.find("pair sdph/ktgf: time-step limit"), std::string::npos) << "not the log";
 }
 
 TEST(FixSDPHDt, BadInputGivesNamedErrors)

@@ -687,8 +687,8 @@ TEST(FixWallPenalty, RepulsiveFloorHoldsADroppedSphereAtTheBalanceHeight)
 }
 
 // The repulsion's time-step limit: a stiff wall (given K) under a timestep 1.5 times its
-// limit stops the run with dt/check error, and with dt/check warn the steps over it are
-// counted at the end of the run.
+// limit stops the run with dt/check error (the default), and with dt/check warn the steps
+// over it are counted at the end of the run.
 TEST(FixWallPenalty, RepulsionTimeStepLimitIsCheckedAndCounted)
 {
   const double stiffness = 50.0, d = 0.3 * h;
@@ -697,10 +697,8 @@ TEST(FixWallPenalty, RepulsionTimeStepLimitIsCheckedAndCounted)
   {
     auto lmp = make_lammps(MPI_COMM_WORLD, {"-log", log});
     commands(lmp.get(),
-             sphere_scene(d,
-                          "zlo 0.0 h 0.00855 normal repulsive stiffness 50 "
-                          "dt/check error") +
-                 "timestep " + num(1.5 * limit));
+             sphere_scene(d, "zlo 0.0 h 0.00855 normal repulsive stiffness 50") + "timestep " +
+                 num(1.5 * limit));
     const std::string message = error_message([&] {
       commands(lmp.get(), "run 1");
     });
@@ -708,9 +706,12 @@ TEST(FixWallPenalty, RepulsionTimeStepLimitIsCheckedAndCounted)
     EXPECT_NE(message.find("exceeds the time-step limit " + num(limit).substr(0, 6)),
               std::string::npos)
         << message;
+    EXPECT_NE(message.find("use a smaller timestep, or fix sdph/dt to follow the limit"),
+              std::string::npos)
+        << message;
     commands(lmp.get(),
              "unfix w\nfix w all wall/penalty zlo 0.0 h 0.00855 normal repulsive "
-             "stiffness 50\nrun 3");
+             "stiffness 50 dt/check warn\nrun 3");
   }
   std::ifstream in(log);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

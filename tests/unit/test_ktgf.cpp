@@ -241,3 +241,29 @@ TEST(AdaptiveTimeStep, FractionOfTheLimitCappedAtDtMax)
   }
   EXPECT_EQ(checked, 4);
 }
+
+// The end-of-run count of force computations over a limit: the smallest limit and its step,
+// and the timestep of the excesses, a range when it changed during the run (fix sdph/dt)
+TEST(TimeStepTally, CountsExcessesWithTheirTimesteps)
+{
+  sdph::TimeStepTally tally;
+  EXPECT_FALSE(tally.record(5e-5, 6e-5, 1));
+  EXPECT_TRUE(tally.record(5e-5, 4e-5, 2));
+  EXPECT_TRUE(tally.record(5e-5, 3e-5, 3));
+  EXPECT_FALSE(tally.record(5e-5, 5e-5, 4)) << "a timestep at the limit is inside it";
+  EXPECT_EQ(tally.steps_over(), 2);
+  EXPECT_EQ(tally.summary(),
+            "the timestep 5e-05 s exceeded the time-step limit in 2 of the 4 "
+            "force computations of this run (smallest limit 3e-05 s, on step 3)");
+  EXPECT_TRUE(tally.record(8e-5, 7e-5, 5));
+  EXPECT_EQ(tally.summary(),
+            "the timestep (5e-05 to 8e-05 s) exceeded the time-step limit in 3 "
+            "of the 5 force computations of this run (smallest limit 3e-05 s, "
+            "on step 3)");
+  tally.clear();
+  EXPECT_EQ(tally.steps_over(), 0);
+  EXPECT_TRUE(tally.record(2e-5, 1e-5, 9));
+  EXPECT_EQ(tally.summary(),
+            "the timestep 2e-05 s exceeded the time-step limit in 1 of the 1 "
+            "force computations of this run (smallest limit 1e-05 s, on step 9)");
+}

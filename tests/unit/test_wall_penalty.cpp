@@ -365,3 +365,77 @@ TEST(WallPenaltyRepulsion, HydrostaticStiffnessHoldsTheBottomRowNearHalfASpacing
               lo / dx);
   EXPECT_NEAR(lo / h, 0.47, 0.005);    // measured 0.4715
 }
+
+// A particle approaching the wall at u_a: the limit is also the time d / u_a to reach the wall
+// at that speed (receding, or at rest, the spring's alone).  What it is for: a particle thrown
+// at 12 m/s against a soft wall (K = 1 m2/s2, the K = g (H + 2h) of a 0.1 m bed) comes within
+// about 0.01 h of it, where k(d) grows so fast that the spring's limit alone falls by more
+// than half in one step.  The particle under the wall's acceleration (repulsion and its
+// critical damper), stepped by leap-frog with the timestep reset every step to half the limit
+// of the step before (fix sdph/dt 1 0.5, capped at 1e-4 s), then never takes a step above the
+// spring's limit at the position it arrives at (where dt/check compares it; measured 0.42 of
+// it), and turns back short of the wall (0.0061 h, with a fixed step of 1e-7 s 0.0081 h);
+// without the d / u_a term one step is 1.36 times that limit.
+TEST(WallPenaltyRepulsion, ApproachingParticleLimitIsTheTimeToReachTheWall)
+{
+  const double stiffness = 1.0, u = 12.0;
+  for (double q : {0.05, 0.5, 1.5}) {
+    const double d = q * h, spring = wp::repulsion_time_step_limit(d, h, stiffness);
+    EXPECT_DOUBLE_EQ(wp::repulsion_time_step_limit(d, h, stiffness, -u), spring) << "receding";
+    EXPECT_DOUBLE_EQ(wp::repulsion_time_step_limit(d, h, stiffness, u), std::min(spring, d / u));
+  }
+  EXPECT_EQ(wp::repulsion_time_step_limit(2.0 * h, h, stiffness, u), INFINITY) << "out of reach";
+
+  wp::Parameters p;
+  p.h = h;
+  p.normal = wp::Normal::repulsive;
+  p.stiffness = stiffness;
+  const double n[3] = {0.0, 0.0, 1.0};
+  // closest approach from d = 2h at -u; dt_of(d, v, dt) gives the next step
+  auto closest_approach = [&](auto dt_of, double &worst_ratio) {
+    double d = 2.0 * h - 1e-12, v = -u, dt = 1e-4, closest = d;
+    worst_ratio = 0.0;
+    int steps = 0;
+    // until it turns back (the critical damper leaves it creeping out)
+    for (; steps < 1000000 && v < 0.0; steps++) {
+      const double vel[3] = {0.0, 0.0, v};
+      double a[3] = {0.0, 0.0, 0.0};
+      wp::wall_acceleration(vel, n, d, dt, p, a);
+      v += dt * a[2];
+      d += dt * v;
+      if (!(d > 0.0)) return -1.0;    // through the wall
+      // the step against the limit where it arrives (the force computation after it: what
+      // fix wall/penalty's dt/check compares)
+      worst_ratio = std::max(worst_ratio, dt / wp::repulsion_time_step_limit(d, h, stiffness));
+      closest = std::min(closest, d);
+      dt = dt_of(d, v, dt);
+    }
+    EXPECT_GT(steps, 10);
+    EXPECT_LT(steps, 1000000) << "never turned back";
+    return closest;
+  };
+  double worst = 0.0, worst_without = 0.0, unused = 0.0;
+  const double reference = closest_approach(
+      [](double, double, double) {
+        return 1e-7;
+      },
+      unused);
+  const double closest = closest_approach(
+      [&](double d, double v, double) {
+        return std::min(1e-4, 0.5 * wp::repulsion_time_step_limit(d, h, stiffness, -v));
+      },
+      worst);
+  const double closest_without = closest_approach(
+      [&](double d, double, double) {
+        return std::min(1e-4, 0.5 * wp::repulsion_time_step_limit(d, h, stiffness));
+      },
+      worst_without);
+  std::printf("[ measured ] 12 m/s onto K = 1: closest approach %.4g h (fixed 1e-7 s: %.4g h), "
+              "largest step / spring limit %.3f; without the d/u term %.3f (closest %.4g h)\n",
+              closest / h, reference / h, worst, worst_without, closest_without / h);
+  EXPECT_LT(reference, 0.03 * h) << "the scene is a close approach";
+  // the coarse steps far out (0.14 h per step) damp less than the fine ones: measured 25 % closer
+  EXPECT_NEAR(closest, reference, 0.5 * reference);
+  EXPECT_LE(worst, 1.0) << "a step above the spring's limit";
+  EXPECT_GT(worst_without, 1.0) << "the scene does not test the d/u term";
+}
