@@ -12,14 +12,6 @@
 namespace sdph {
 namespace fvm {
 
-  // fn(q) over the owned cells q.
-  template <class F> void for_each_owned_cell(const Block &b, F &&fn)
-  {
-    for (int k = 0; k < b.n[2]; k++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) fn(b.idx(i, j, k));
-  }
-
   // fn(d, ijk, f) over the face slots f of each axis d that bound the owned cells: the low face
   // of every owned cell and the high face of the last one along d (ijk: the slot's local
   // indices).  A face shared with the next rank is visited by both ranks.

@@ -35,12 +35,9 @@ namespace fvm {
   void GasEnergy::set_ideal_density(GasSolver &solver, double p_ref, double molar_mass) const
   {
     const Block &b = s.block;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          solver.rho[q] = ideal_gas_density(p_ref, molar_mass, T[q]);
-        }
+    for_each_owned_cell(b, [&](std::size_t q) {
+      solver.rho[q] = ideal_gas_density(p_ref, molar_mass, T[q]);
+    });
     for (int f = 0; f < 6; f++) {
       solver.bc[f].density = ideal_gas_density(p_ref, molar_mass, bc[f].temp);
       for (std::size_t p = 0; p < solver.bc[f].patches.size(); p++)
@@ -62,13 +59,10 @@ namespace fvm {
   {
     const Block &b = s.block;
     double e = 0.0;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          const double c = rho_prev[q] * cp * b.cell_volume();
-          e += c * alpha_prev[q] * T[q] + pending[q];
-        }
+    for_each_owned_cell(b, [&](std::size_t q) {
+      const double c = rho_prev[q] * cp * b.cell_volume();
+      e += c * alpha_prev[q] * T[q] + pending[q];
+    });
     return e;
   }
 
@@ -76,13 +70,10 @@ namespace fvm {
   {
     const Block &b = s.block;
     alpha_v_t = alpha_v = 0.0;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          alpha_v_t += alpha_prev[q] * b.cell_volume() * T[q];
-          alpha_v += alpha_prev[q] * b.cell_volume();
-        }
+    for_each_owned_cell(b, [&](std::size_t q) {
+      alpha_v_t += alpha_prev[q] * b.cell_volume() * T[q];
+      alpha_v += alpha_prev[q] * b.cell_volume();
+    });
   }
 
   // Heat capacity [J/K] of the gas in cell q at the fraction w of the step: its mass alpha rho

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 namespace sdph {
@@ -88,6 +89,21 @@ namespace fvm {
       hi_out[d] = lo_out[d] + 1;
     }
   };
+
+  // fn(q) or fn(q, ijk) over the owned cells q (ijk: their local indices), k slowest, i fastest
+  template <class F> void for_each_owned_cell(const Block &b, F &&fn)
+  {
+    for (int k = 0; k < b.n[2]; k++)
+      for (int j = 0; j < b.n[1]; j++)
+        for (int i = 0; i < b.n[0]; i++) {
+          if constexpr (std::is_invocable_v<F, std::size_t, const int *>) {
+            const int ijk[3] = {i, j, k};
+            fn(b.idx(i, j, k), ijk);
+          } else {
+            fn(b.idx(i, j, k));
+          }
+        }
+  }
 
   // Halo exchange and global reductions; serial in unit tests, MPI in fix fvm/gas.
   class Exchange {

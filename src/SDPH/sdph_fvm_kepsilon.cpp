@@ -92,20 +92,16 @@ namespace fvm {
     const Block &b = s.block;
     std::vector<double> mu_eff(b.size, s.gas.mu);
     for (int d = 0; d < b.dim; d++) s.wall_viscosity[d].assign(b.size, s.gas.mu);
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          mu_eff[q] = effective_viscosity(s.gas.mu, turbulent_viscosity(s.rho[q], k[q], eps[q], c));
-          const int ijk[3] = {i, j, kk};
-          for (int e = 0; e < b.dim; e++) {
-            if (wall_side(s, ijk, e) < 0) continue;
-            // mu_w = tau_w y / U (mu_g on the laminar branch, where tau_w = mu_g U / y)
-            const double speed = tangential_speed(s, q, e);
-            const WallShear w = cell_wall_shear(s, q, e, c);
-            s.wall_viscosity[e][q] = speed > 0 ? w.tau_w * 0.5 * b.h[e] / speed : s.gas.mu;
-          }
-        }
+    for_each_owned_cell(b, [&](std::size_t q, const int *ijk) {
+      mu_eff[q] = effective_viscosity(s.gas.mu, turbulent_viscosity(s.rho[q], k[q], eps[q], c));
+      for (int e = 0; e < b.dim; e++) {
+        if (wall_side(s, ijk, e) < 0) continue;
+        // mu_w = tau_w y / U (mu_g on the laminar branch, where tau_w = mu_g U / y)
+        const double speed = tangential_speed(s, q, e);
+        const WallShear w = cell_wall_shear(s, q, e, c);
+        s.wall_viscosity[e][q] = speed > 0 ? w.tau_w * 0.5 * b.h[e] / speed : s.gas.mu;
+      }
+    });
     // the momentum of a face reads the wall viscosity of both its cells (a halo or an outlet
     // ghost at the block's edge)
     for (int d = 0; d < b.dim; d++) s.fill_cell_ghosts(s.wall_viscosity[d]);
@@ -116,40 +112,33 @@ namespace fvm {
   void KEpsilonTransport::cell_production()
   {
     const Block &b = s.block;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          production[q] = turbulence_production(mu_t[q], cell_velocity_gradient(s, q));
-        }
+    for_each_owned_cell(b, [&](std::size_t q) {
+      production[q] = turbulence_production(mu_t[q], cell_velocity_gradient(s, q));
+    });
   }
 
   void KEpsilonTransport::wall_functions()
   {
     const Block &b = s.block;
     std::fill(wall_cell.begin(), wall_cell.end(), 0);
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          const int ijk[3] = {i, j, kk};
-          double wall_production = 0.0, y_min = 0.0;
-          for (int e = 0; e < b.dim; e++) {
-            if (wall_side(s, ijk, e) < 0) continue;
-            const double y = 0.5 * b.h[e];
-            const WallShear w = cell_wall_shear(s, q, e, c);
-            wall_production += wall_cell_production(w, y, c);
-            y_min = wall_cell[q] ? std::min(y_min, y) : y;
-            wall_cell[q] = 1;
-          }
-          if (!wall_cell[q]) continue;
-          production[q] = wall_production;
-          // Launder & Spalding: eps = C_mu^(3/4) k^(3/2) / (kappa y) of the cell's own k (the
-          // wall_cell_epsilon u_tau^3 / (kappa y) of the log layer in local equilibrium, k =
-          // u_tau^2 / sqrt(C_mu)); its destruction rate eps/k vanishes with k, so that a wall
-          // cell of little shear keeps its k instead of collapsing to underflow
-          wall_eps[q] = wall_cell_epsilon(std::pow(c.c_mu, 0.25) * std::sqrt(k[q]), y_min, c);
-        }
+    for_each_owned_cell(b, [&](std::size_t q, const int *ijk) {
+      double wall_production = 0.0, y_min = 0.0;
+      for (int e = 0; e < b.dim; e++) {
+        if (wall_side(s, ijk, e) < 0) continue;
+        const double y = 0.5 * b.h[e];
+        const WallShear w = cell_wall_shear(s, q, e, c);
+        wall_production += wall_cell_production(w, y, c);
+        y_min = wall_cell[q] ? std::min(y_min, y) : y;
+        wall_cell[q] = 1;
+      }
+      if (!wall_cell[q]) return;
+      production[q] = wall_production;
+      // Launder & Spalding: eps = C_mu^(3/4) k^(3/2) / (kappa y) of the cell's own k (the
+      // wall_cell_epsilon u_tau^3 / (kappa y) of the log layer in local equilibrium, k =
+      // u_tau^2 / sqrt(C_mu)); its destruction rate eps/k vanishes with k, so that a wall
+      // cell of little shear keeps its k instead of collapsing to underflow
+      wall_eps[q] = wall_cell_epsilon(std::pow(c.c_mu, 0.25) * std::sqrt(k[q]), y_min, c);
+    });
   }
 
   double KEpsilonTransport::inlet_value(bool is_k, int axis, int side, const int ijk[3]) const
@@ -169,75 +158,71 @@ namespace fvm {
     const double V = b.cell_volume();
     const std::vector<double> &phi = is_k ? k : eps;
     const double sigma = is_k ? c.sigma_k : c.sigma_eps;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          const int ijk[3] = {i, j, kk};
-          for (auto &a : sys.an) a[q] = 0.0;
-          if (!is_k && wall_cell[q]) {    // eps of the wall function
-            sys.ap[q] = 1.0;
-            sys.rhs[q] = wall_eps[q];
+    for_each_owned_cell(b, [&](std::size_t q, const int *ijk) {
+      for (auto &a : sys.an) a[q] = 0.0;
+      if (!is_k && wall_cell[q]) {    // eps of the wall function
+        sys.ap[q] = 1.0;
+        sys.rhs[q] = wall_eps[q];
+        return;
+      }
+      TurbulenceCell cell;
+      cell.alpha_g = s.alpha[q];
+      cell.rho_g = s.rho[q];
+      cell.k = k[q];
+      cell.eps = wall_cell[q] ? wall_eps[q] : eps[q];
+      cell.production = production[q];
+      if (particles) {
+        // only the product alpha_s rho_s enters Simonin's terms (particle_damping_rate)
+        cell.beta = particles->beta[q];
+        cell.alpha_s = 1.0;
+        cell.rho_s = particles->solids_mass[q];
+      }
+      const KEpsilonSources src = k_epsilon_cell_sources(cell, c);
+      const LinearisedSource &ls = is_k ? src.k : src.eps;
+      const double m_prev = alpha_prev[q] * rho_prev[q] * V, m_now = s.alpha[q] * s.rho[q] * V;
+      const double m0 = m_prev + w0 * (m_now - m_prev), m1 = m_prev + w1 * (m_now - m_prev);
+      double ap = m1 / dt + V * ls.implicit_coefficient;
+      double rhs = m0 * phi[q] / dt + V * ls.explicit_source;
+      double deferred = 0.0;
+      for (int e = 0; e < b.dim; e++)
+        for (int side = 0; side < 2; side++) {
+          const int o = side == 1 ? b.stride[e] : -b.stride[e];
+          const std::size_t f = side == 1 ? q + b.stride[e] : q;
+          const double flux = s.mass_flux(e, f);
+          const double out = side == 1 ? flux : -flux;    // kg/s out of the cell
+          const int gl = b.lo[e] + ijk[e] + (side == 1 ? 1 : -1);
+          if (!b.periodic[e] && (gl < 0 || gl >= b.nglobal[e])) {
+            const Bc type = s.bc[face_id(e, side)].type;
+            int face_ijk[3] = {ijk[0], ijk[1], ijk[2]};
+            face_ijk[e] = side == 1 ? b.n[e] : 0;
+            if (type == Bc::inlet && out < 0)
+              rhs += -out * inlet_value(is_k, e, side, face_ijk);
+            else if (type == Bc::outlet && out < 0)
+              rhs += -out * phi[q];    // backflow at zero gradient, lagged
+            else if (type != Bc::wall)
+              ap += std::max(out, 0.0);
             continue;
           }
-          TurbulenceCell cell;
-          cell.alpha_g = s.alpha[q];
-          cell.rho_g = s.rho[q];
-          cell.k = k[q];
-          cell.eps = wall_cell[q] ? wall_eps[q] : eps[q];
-          cell.production = production[q];
-          if (particles) {
-            // only the product alpha_s rho_s enters Simonin's terms (particle_damping_rate)
-            cell.beta = particles->beta[q];
-            cell.alpha_s = 1.0;
-            cell.rho_s = particles->solids_mass[q];
+          const std::size_t nb = q + o;
+          const double mu_face = s.gas.mu + 0.5 * (mu_t[q] + mu_t[nb]) / sigma;
+          const double D = s.alpha_face[e][f] * mu_face * V / (b.h[e] * b.h[e]);
+          sys.an[2 * e + side][q] = D + std::max(-out, 0.0);
+          ap += D + std::max(out, 0.0);
+          if (s.settings.second_order) {
+            const double up = out > 0 ? phi[q] : phi[nb];
+            const double high = out > 0 ? tvd_face(phi[q - o], phi[q], phi[nb])
+                                        : tvd_face(phi[nb + o], phi[nb], phi[q]);
+            deferred -= out * (high - up);
           }
-          const KEpsilonSources src = k_epsilon_cell_sources(cell, c);
-          const LinearisedSource &ls = is_k ? src.k : src.eps;
-          const double m_prev = alpha_prev[q] * rho_prev[q] * V, m_now = s.alpha[q] * s.rho[q] * V;
-          const double m0 = m_prev + w0 * (m_now - m_prev), m1 = m_prev + w1 * (m_now - m_prev);
-          double ap = m1 / dt + V * ls.implicit_coefficient;
-          double rhs = m0 * phi[q] / dt + V * ls.explicit_source;
-          double deferred = 0.0;
-          for (int e = 0; e < b.dim; e++)
-            for (int side = 0; side < 2; side++) {
-              const int o = side == 1 ? b.stride[e] : -b.stride[e];
-              const std::size_t f = side == 1 ? q + b.stride[e] : q;
-              const double flux = s.mass_flux(e, f);
-              const double out = side == 1 ? flux : -flux;    // kg/s out of the cell
-              const int gl = b.lo[e] + ijk[e] + (side == 1 ? 1 : -1);
-              if (!b.periodic[e] && (gl < 0 || gl >= b.nglobal[e])) {
-                const Bc type = s.bc[face_id(e, side)].type;
-                int face_ijk[3] = {i, j, kk};
-                face_ijk[e] = side == 1 ? b.n[e] : 0;
-                if (type == Bc::inlet && out < 0)
-                  rhs += -out * inlet_value(is_k, e, side, face_ijk);
-                else if (type == Bc::outlet && out < 0)
-                  rhs += -out * phi[q];    // backflow at zero gradient, lagged
-                else if (type != Bc::wall)
-                  ap += std::max(out, 0.0);
-                continue;
-              }
-              const std::size_t nb = q + o;
-              const double mu_face = s.gas.mu + 0.5 * (mu_t[q] + mu_t[nb]) / sigma;
-              const double D = s.alpha_face[e][f] * mu_face * V / (b.h[e] * b.h[e]);
-              sys.an[2 * e + side][q] = D + std::max(-out, 0.0);
-              ap += D + std::max(out, 0.0);
-              if (s.settings.second_order) {
-                const double up = out > 0 ? phi[q] : phi[nb];
-                const double high = out > 0 ? tvd_face(phi[q - o], phi[q], phi[nb])
-                                            : tvd_face(phi[nb + o], phi[nb], phi[q]);
-                deferred -= out * (high - up);
-              }
-            }
-          // Patankar: a negative correction is a sink, onto the diagonal with the lagged phi
-          if (deferred >= 0)
-            rhs += deferred;
-          else
-            ap += -deferred / std::max(phi[q], floor);
-          sys.ap[q] = ap;
-          sys.rhs[q] = rhs;
         }
+      // Patankar: a negative correction is a sink, onto the diagonal with the lagged phi
+      if (deferred >= 0)
+        rhs += deferred;
+      else
+        ap += -deferred / std::max(phi[q], floor);
+      sys.ap[q] = ap;
+      sys.rhs[q] = rhs;
+    });
   }
 
   // Jacobi iterations from the field in phi: every iterate is (rhs + sum a_nb phi_nb) / a_p
@@ -252,25 +237,19 @@ namespace fvm {
       it++;
       s.fill_cell_ghosts(phi);
       double change = 0.0, scale = 0.0;
-      for (int kk = 0; kk < b.n[2]; kk++)
-        for (int j = 0; j < b.n[1]; j++)
-          for (int i = 0; i < b.n[0]; i++) {
-            const std::size_t q = b.idx(i, j, kk);
-            double v = sys.rhs[q];
-            for (int e = 0; e < b.dim; e++)
-              v += sys.an[2 * e][q] * phi[q - b.stride[e]] +
-                  sys.an[2 * e + 1][q] * phi[q + b.stride[e]];
-            v /= sys.ap[q];
-            work[q] = v;
-            change = std::max(change, std::fabs(v - phi[q]));
-            scale = std::max(scale, std::fabs(v));
-          }
-      for (int kk = 0; kk < b.n[2]; kk++)
-        for (int j = 0; j < b.n[1]; j++)
-          for (int i = 0; i < b.n[0]; i++) {
-            const std::size_t q = b.idx(i, j, kk);
-            phi[q] = work[q];
-          }
+      for_each_owned_cell(b, [&](std::size_t q) {
+        double v = sys.rhs[q];
+        for (int e = 0; e < b.dim; e++)
+          v +=
+              sys.an[2 * e][q] * phi[q - b.stride[e]] + sys.an[2 * e + 1][q] * phi[q + b.stride[e]];
+        v /= sys.ap[q];
+        work[q] = v;
+        change = std::max(change, std::fabs(v - phi[q]));
+        scale = std::max(scale, std::fabs(v));
+      });
+      for_each_owned_cell(b, [&](std::size_t q) {
+        phi[q] = work[q];
+      });
       change = s.ex.max(change);
       scale = s.ex.max(scale);
       if (!(change > tolerance * scale)) {
@@ -285,14 +264,11 @@ namespace fvm {
   {
     const Block &b = s.block;
     double count = 0.0;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          if (phi[q] > 0 && std::isfinite(phi[q])) continue;
-          phi[q] = floor;
-          count += 1.0;
-        }
+    for_each_owned_cell(b, [&](std::size_t q) {
+      if (phi[q] > 0 && std::isfinite(phi[q])) return;
+      phi[q] = floor;
+      count += 1.0;
+    });
     s.ex.sum(&count, 1);
     return static_cast<int>(count);
   }
@@ -302,24 +278,18 @@ namespace fvm {
   {
     const Block &b = s.block;
     double rate = 0.0;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          if (k[q] > 0) rate = std::max(rate, production[q] / (s.alpha[q] * s.rho[q] * k[q]));
-        }
+    for_each_owned_cell(b, [&](std::size_t q) {
+      if (k[q] > 0) rate = std::max(rate, production[q] / (s.alpha[q] * s.rho[q] * k[q]));
+    });
     return s.ex.max(rate);
   }
 
   void KEpsilonTransport::refresh_viscosity()
   {
     const Block &b = s.block;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          mu_t[q] = turbulent_viscosity(s.rho[q], k[q], eps[q], c);
-        }
+    for_each_owned_cell(b, [&](std::size_t q) {
+      mu_t[q] = turbulent_viscosity(s.rho[q], k[q], eps[q], c);
+    });
     s.fill_cell_ghosts(mu_t);
   }
 
@@ -371,12 +341,9 @@ namespace fvm {
   {
     const Block &b = s.block;
     double e = 0.0;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) {
-          const std::size_t q = b.idx(i, j, kk);
-          e += s.alpha[q] * s.rho[q] * k[q] * b.cell_volume();
-        }
+    for_each_owned_cell(b, [&](std::size_t q) {
+      e += s.alpha[q] * s.rho[q] * k[q] * b.cell_volume();
+    });
     return e;
   }
 
@@ -384,9 +351,9 @@ namespace fvm {
   {
     const Block &b = s.block;
     double r = 0.0;
-    for (int kk = 0; kk < b.n[2]; kk++)
-      for (int j = 0; j < b.n[1]; j++)
-        for (int i = 0; i < b.n[0]; i++) r = std::max(r, mu_t[b.idx(i, j, kk)] / s.gas.mu);
+    for_each_owned_cell(b, [&](std::size_t q) {
+      r = std::max(r, mu_t[q] / s.gas.mu);
+    });
     return r;
   }
 
