@@ -27,9 +27,7 @@ namespace fvm {
   double GasEnergy::inlet_temperature(int axis, int side, const int ijk[3]) const
   {
     const ThermalBc &tb = bc[face_id(axis, side)];
-    const int p = s.inlet_patch(axis, side, ijk);
-    return p >= 0 && static_cast<std::size_t>(p) < tb.patch_temp.size() ? tb.patch_temp[p]
-                                                                        : tb.temp;
+    return patch_or_face_value(tb.patch_temp, s.inlet_patch(axis, side, ijk), tb.temp);
   }
 
   void GasEnergy::set_ideal_density(GasSolver &solver, double p_ref, double molar_mass) const
@@ -42,7 +40,8 @@ namespace fvm {
       solver.bc[f].density = ideal_gas_density(p_ref, molar_mass, bc[f].temp);
       for (std::size_t p = 0; p < solver.bc[f].patches.size(); p++)
         solver.bc[f].patches[p].density = ideal_gas_density(
-            p_ref, molar_mass, p < bc[f].patch_temp.size() ? bc[f].patch_temp[p] : bc[f].temp);
+            p_ref, molar_mass,
+            patch_or_face_value(bc[f].patch_temp, static_cast<int>(p), bc[f].temp));
     }
     solver.variable_density = true;
     solver.update_density();

@@ -39,6 +39,26 @@ namespace fvm {
     std::vector<InletPatch> patches;
   };
 
+  // The first patch of f that holds the point with tangential coordinates t (ntan of them),
+  // or -1: a face centre takes at most one patch, the first listed.
+  inline int first_patch_holding(const FaceBc &f, const double t[2], int ntan)
+  {
+    for (std::size_t p = 0; p < f.patches.size(); p++) {
+      bool inside = true;
+      for (int a = 0; a < ntan; a++)
+        if (t[a] < f.patches[p].lo[a] || t[a] >= f.patches[p].hi[a]) inside = false;
+      if (inside) return static_cast<int>(p);
+    }
+    return -1;
+  }
+
+  // The value of patch p of a per-patch setting (temperature, mass fraction) where the face
+  // has one for it, the face's own value otherwise (p = -1: no patch).
+  inline double patch_or_face_value(const std::vector<double> &per_patch, int p, double face)
+  {
+    return p >= 0 && static_cast<std::size_t>(p) < per_patch.size() ? per_patch[p] : face;
+  }
+
   // Face index: 2*axis + side (0 = low, 1 = high): xlo xhi ylo yhi zlo zhi.
   inline int face_id(int axis, int side)
   {

@@ -134,14 +134,7 @@ namespace fvm {
     const int t0 = axis == 0 ? 1 : 0, t1 = axis == 2 ? 1 : 2;
     const double t[2] = {b.origin[t0] + (b.lo[t0] + ijk[t0] + 0.5) * b.h[t0],
                          b.origin[t1] + (b.lo[t1] + ijk[t1] + 0.5) * b.h[t1]};
-    const int ntan = b.dim - 1;
-    for (std::size_t p = 0; p < f.patches.size(); p++) {
-      bool inside = true;
-      for (int a = 0; a < ntan; a++)
-        if (t[a] < f.patches[p].lo[a] || t[a] >= f.patches[p].hi[a]) inside = false;
-      if (inside) return static_cast<int>(p);
-    }
-    return -1;
+    return first_patch_holding(f, t, b.dim - 1);
   }
 
   int GasSolver::patch_face_count(int axis, int side, int p) const
@@ -155,14 +148,7 @@ namespace fvm {
       for (int i = 0; i < b.nglobal[t0]; i++) {
         const double t[2] = {b.origin[t0] + (i + 0.5) * b.h[t0],
                              b.origin[t1] + (j + 0.5) * b.h[t1]};
-        int first = -1;
-        for (std::size_t q = 0; q < f.patches.size() && first < 0; q++) {
-          bool inside = true;
-          for (int a = 0; a < b.dim - 1; a++)
-            if (t[a] < f.patches[q].lo[a] || t[a] >= f.patches[q].hi[a]) inside = false;
-          if (inside) first = static_cast<int>(q);
-        }
-        count += first == p ? 1 : 0;
+        count += first_patch_holding(f, t, b.dim - 1) == p ? 1 : 0;
       }
     return count;
   }

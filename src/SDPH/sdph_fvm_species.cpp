@@ -37,8 +37,7 @@ namespace fvm {
   double GasSpecies::inlet_mass_fraction(int axis, int side, const int ijk[3]) const
   {
     const SpeciesBc &sb = bc[face_id(axis, side)];
-    const int p = s.inlet_patch(axis, side, ijk);
-    return p >= 0 && static_cast<std::size_t>(p) < sb.patch_y.size() ? sb.patch_y[p] : sb.y;
+    return patch_or_face_value(sb.patch_y, s.inlet_patch(axis, side, ijk), sb.y);
   }
 
   void GasSpecies::mass_source(double dt, std::vector<double> &mass) const
@@ -62,10 +61,12 @@ namespace fvm {
     for (int f = 0; f < 6; f++) {
       const ThermalBc &tb = energy.bc[f];
       solver.bc[f].density = density(bc[f].y, tb.temp);
-      for (std::size_t p = 0; p < solver.bc[f].patches.size(); p++)
+      for (std::size_t p = 0; p < solver.bc[f].patches.size(); p++) {
+        const int patch = static_cast<int>(p);
         solver.bc[f].patches[p].density =
-            density(p < bc[f].patch_y.size() ? bc[f].patch_y[p] : bc[f].y,
-                    p < tb.patch_temp.size() ? tb.patch_temp[p] : tb.temp);
+            density(patch_or_face_value(bc[f].patch_y, patch, bc[f].y),
+                    patch_or_face_value(tb.patch_temp, patch, tb.temp));
+      }
     }
     solver.variable_density = true;
     solver.update_density();
