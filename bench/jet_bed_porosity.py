@@ -2,14 +2,30 @@
 """Gas-fraction maps of the jet-bed runs of bench/sdph_vs_dem.sh side by side: rows DEM and
 SDPH at each PPC, columns the times after the jump.  Reads the fix fvm/gas VTK pieces
 (prefix_STEP_RANK.vti, ascii); the DEM slab's grid is averaged over its depth (y).
-Usage: jet_bed_porosity.py OUT "PPC..." "T..." PNG   (DEM: dt 8e-6 s, settle DEM_SETTLE
-from the environment, default 0.1 s as the bench's; SDPH: dt 4e-5/ppc s, settle 0.1 s)."""
+Usage: jet_bed_porosity.py OUT "PPC..." "T..." PNG   (the jump at DEM_SETTLE and SDPH_SETTLE
+from the environment, default 0.1 s as the bench's; each map is the VTK output nearest in
+time to the jump + T, from the grid's .pvd collection, so the adaptive SDPH step of
+DTADAPT works too; the title gives the output's own time)."""
 import glob
 import os
 import re
 import sys
 
 import numpy as np
+
+
+def nearest_output(prefix, time):
+    """The step and time of the VTK output of the .pvd collection nearest to time (s)."""
+    try:
+        text = open(f"{prefix}.pvd").read()
+    except FileNotFoundError:
+        return None, None
+    outs = [(float(t), int(n)) for t, n in
+            re.findall(r'timestep="([^"]+)" part="0" file="[^"]*_(\d+)\.pvti"', text)]
+    if not outs:
+        return None, None
+    t, n = min(outs, key=lambda o: abs(o[0] - time))
+    return n, t
 
 
 def grid(prefix, step):
@@ -40,16 +56,17 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     dem_settle = float(os.environ.get("DEM_SETTLE", "0.1"))
-    rows = [("CFD-DEM", f"{out}/dem_gas", lambda t: round((dem_settle + t) / 8e-6))]
+    sdph_settle = float(os.environ.get("SDPH_SETTLE", "0.1"))
+    rows = [("CFD-DEM", f"{out}/dem_gas", dem_settle)]
     for p in ppcs:
-        rows.append((f"SDPH ppc {p}", f"{out}/sdph{p}_gas",
-                     lambda t, p=int(p): round((0.1 + t) / (4e-5 / p))))
+        rows.append((f"SDPH ppc {p}", f"{out}/sdph{p}_gas", sdph_settle))
     fig, axes = plt.subplots(len(rows), len(times), figsize=(2.0 * len(times), 2.6 * len(rows)),
                              squeeze=False)
-    for r, (name, prefix, step) in enumerate(rows):
+    for r, (name, prefix, settle) in enumerate(rows):
         for c, t in enumerate(times):
             ax = axes[r][c]
-            g = grid(prefix, step(t))
+            step, tout = nearest_output(prefix, settle + t)
+            g = grid(prefix, step) if step is not None else None
             ax.set_xticks([])
             ax.set_yticks([])
             if g is None:
@@ -60,7 +77,7 @@ def main():
             ax.contour(np.linspace(2.5, 57.5, g.shape[1]), np.linspace(2.5, 117.5, g.shape[0]),
                        g, levels=[0.85], colors="w", linewidths=0.8)
             ax.set_ylim(0, 90)
-            ax.set_title(f"{name}, t = {t:g} s", fontsize=7)
+            ax.set_title(f"{name}, t = {tout - settle:.3g} s", fontsize=7)
     fig.colorbar(im, ax=axes, shrink=0.6, label="alpha_g (contour 0.85)")
     fig.savefig(png, dpi=110)
 

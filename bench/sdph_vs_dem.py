@@ -3,7 +3,9 @@
 particle-steps per second), D_e(t), the detachment, the bed pressure drop before the jump
 and max |D_e - D_e(DEM)| over the growth, the cost ratio DEM/SDPH, and a plot of D_e(t).
 Usage: sdph_vs_dem.py OUT PPC...  (OUT holds log.dem, dem_bubble.txt, log.sdphP,
-sdph_bubbleP.txt)."""
+sdph_bubbleP.txt; DEM_REF=path/dem_bubble.txt also compares the DEM with another DEM run,
+e.g. at another gas step)."""
+import os
 import re
 import sys
 
@@ -12,9 +14,12 @@ import numpy as np
 
 def read_log(path):
     text = open(path).read()
-    loops = [(float(a), int(b), int(c), int(d)) for a, b, c, d in re.findall(
-        r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", text)]
-    cpu = [float(c) for c in re.findall(r"([\d.]+)% CPU use", text)]
+    # each run's Loop line and its CPU use (none after "run N post no": the zero-step runs
+    # of the adaptive in.sdph, CPU 0 for their microseconds)
+    runs = re.findall(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms"
+                      r"\n\n(?:([\d.]+)% CPU use)?", text)
+    loops = [(float(a), int(b), int(c), int(d)) for a, b, c, d, _ in runs if int(c) > 0]
+    cpu = [float(e) if e else float("nan") for _, _, c, _, e in runs if int(c) > 0]
     # average seconds per section over the ranks, summed over the runs
     sections = {}
     for name, avg in re.findall(r"^(Pair|Neigh|Comm|Output|Modify|Other) +\|[^|]*\| +([\d.eE+-]+)",
@@ -25,8 +30,14 @@ def read_log(path):
     # a run stopped before the jump's print (or its log not flushed) has no such line
     dp, carried = (float(before.group(1)), float(before.group(2))) if before else (np.nan, np.nan)
     gas = re.search(r"^JETBED \S+ before jump: .* gas/weight ([\d.eE+-]+)", text, re.M)
+    # in.sdph's result line gives the simulated time (its adaptive step varies)
+    simulated = re.search(r"^JETBED \S+ result: .* simulated ([\d.eE+-]+) s", text, re.M)
+    adaptive = re.search(r"^JETBED sdph adaptive: fix sdph/dt (\S+) (\S+) (\S+), limit on the fill (\S+) s",
+                         text, re.M)
     return {"loops": loops, "cpu": cpu, "dp": dp, "carried": carried, "head": head,
-            "sections": sections, "gas": float(gas.group(1)) if gas else np.nan}
+            "sections": sections, "gas": float(gas.group(1)) if gas else np.nan,
+            "simulated": float(simulated.group(1)) if simulated else None,
+            "adaptive": adaptive.groups() if adaptive else None}
 
 
 def print_pour(out):
@@ -54,13 +65,16 @@ def read_series(path):
 def cost(log):
     """Wall and CPU seconds (all ranks) of the runs in the log, their steps, the ranks, and
     the wall and CPU seconds per simulated second (the settling and the jet alike: a run
-    cut short keeps the settling run's Loop time)."""
+    cut short keeps the settling run's Loop time).  The simulated time is the result
+    line's (in.sdph), else steps x dt (a fixed step)."""
     walls = [w for w, _, _, _ in log["loops"]]
     nprocs = log["loops"][0][1]
     cpus = [w * c / 100 * nprocs for w, c in zip(walls, log["cpu"])]
     steps = sum(s for _, _, s, _ in log["loops"])
-    dt = float(re.search(r" dt (\S+)", log["head"]).group(1))
-    return sum(walls), sum(cpus), steps, nprocs, sum(walls) / (steps * dt), sum(cpus) / (steps * dt)
+    simulated = log["simulated"]
+    if simulated is None:
+        simulated = steps * float(re.search(r" dt (\S+)", log["head"]).group(1))
+    return sum(walls), sum(cpus), steps, nprocs, sum(walls) / simulated, sum(cpus) / simulated
 
 
 def breakdown(log):
@@ -75,6 +89,28 @@ def detachment(series):
         return None, None
     k = int(np.argmax(det))
     return series[k, 4], series[k, 5]
+
+
+def errors(ref, window, series, de_ref):
+    """|D_e - D_e(ref)| at the reference's samples in the window (series interpolated):
+    max, max / de_ref, mean, and max from t = 0.01 s (after the onset)."""
+    if not window.any():
+        return (float("nan"),) * 4
+    t = ref[window, 0]
+    diff = np.abs(np.interp(t, series[:, 0], series[:, 1]) - ref[window, 1])
+    late = diff[t >= 0.01 - 1e-9]
+    return (diff.max(), diff.max() / de_ref if de_ref > 0 else float("nan"), diff.mean(),
+            late.max() if late.size else float("nan"))
+
+
+def print_table(rows):
+    """D_e (mm) every 10 ms after the jump, the series interpolated."""
+    end = min(r[1][-1, 0] for r in rows)
+    times = np.arange(0.01, end + 1e-9, 0.01)
+    print("D_e (mm) at t (s) =   " + " ".join(f"{t:5.2f}" for t in times))
+    for name, r in rows:
+        print(f"  {name:18s}  " + " ".join(f"{1000 * np.interp(t, r[:, 0], r[:, 1]):5.1f}"
+                                          for t in times))
 
 
 def main():
@@ -100,6 +136,7 @@ def main():
     import matplotlib.pyplot as plt
     fig, (ax, ax2) = plt.subplots(1, 2, figsize=(11, 4))
     curve = []
+    table = [("DEM", dem)]
     ax.plot(dem[:, 0], dem[:, 1] * 1000, "k-o", ms=3, label=f"CFD-DEM ({atoms} grains)")
     window = (dem[:, 0] > 0) & (dem[:, 0] <= t_growth + 1e-9)
     de_ref = dem[window, 1].max() if window.any() else 0.0
@@ -113,17 +150,22 @@ def main():
         td, dd = detachment(s)
         dtext = (f"detached at t = {td:.4g} s with D_e {dd:.4g} m" if td is not None
                  else f"not detached by t = {s[-1, 0]:.3g} s")
-        de = np.interp(dem[window, 0], s[:, 0], s[:, 1])
-        err = np.abs(de - dem[window, 1]).max() if window.any() else float("nan")
-        rel = err / de_ref if de_ref > 0 else float("nan")
+        err, rel, mean_err, err_late = errors(dem, window, s, de_ref)
         print(f"SDPH ppc {p}: spacing {float(spacing) * 1000:.3g} mm, {n} particles "
               f"({gpp:.1f} DEM grains per particle), {st} steps on {npp} ranks: wall {w:.1f} s, "
               f"CPU {c:.1f} s ({ws:.1f} s wall, {cs:.1f} s CPU per simulated second), "
               f"{n * st / w:.3g} particle-steps/s; dp before the jump {log['dp']:.1f} Pa "
               f"(carried/weight {log['carried']:.4f}); {dtext}; max |D_e - D_e(DEM)| over "
-              f"0 < t <= {t_growth:.3g} s = {err:.4f} m ({100 * rel:.0f} % of the DEM's "
-              f"largest D_e {de_ref:.4f} m); cost ratio DEM/SDPH per simulated second: wall "
-              f"{wall_s / ws:.0f}x, CPU {cpu_s / cs:.0f}x")
+              f"0 < t <= {t_growth:.3g} s = {err:.4f} m ({100 * rel:.1f} % of the DEM's "
+              f"largest D_e {de_ref:.4f} m; from t = 0.01 s {err_late:.4f} m, "
+              f"{100 * err_late / de_ref:.1f} %; mean {mean_err:.4f} m); cost ratio DEM/SDPH "
+              f"per simulated second: wall {wall_s / ws:.0f}x, CPU {cpu_s / cs:.0f}x")
+        if log["adaptive"]:
+            every, frac, dtmax, limit0 = log["adaptive"]
+            print(f"SDPH ppc {p} adaptive step: fix sdph/dt every {every}, fraction {frac}, "
+                  f"dtmax {float(dtmax):.3g} s (gas step at most {int(every) * float(dtmax):.3g} s); "
+                  f"limit on the fill {float(limit0):.3g} s; {st} steps, mean step "
+                  f"{log['simulated'] / st:.3g} s")
         curve.append((ws, err, gpp))
         print(f"SDPH ppc {p} timing (mean over ranks): {breakdown(log)}; CPU use "
               + "/".join(f"{c:.0f}%" for c in log["cpu"]))
@@ -141,6 +183,20 @@ def main():
         print(f"SDPH ppc {p} D_e(t): " + " ".join(f"{t:.3f}:{d:.4f}" for t, d in s[:, :2]))
         ax.plot(s[:, 0], s[:, 1] * 1000, "-", label=f"SDPH {float(spacing) * 1000:.3g} mm "
                 f"({gpp:.0f} grains/particle)")
+        table.append((f"ppc {p}", s))
+    ref_path = os.environ.get("DEM_REF")
+    if ref_path:    # the DEM at another gas step (e.g. the bench's earlier OUT)
+        ref = read_series(ref_path)
+        rwin = (ref[:, 0] > 0) & (ref[:, 0] <= t_growth + 1e-9)
+        rref = ref[rwin, 1].max()
+        err, rel, mean_err, err_late = errors(ref, rwin, dem, rref)
+        print(f"DEM against DEM_REF ({ref_path}): max |D_e - D_e(ref)| over 0 < t <= "
+              f"{t_growth:.3g} s = {err:.4f} m ({100 * rel:.1f} % of the reference's largest "
+              f"D_e {rref:.4f} m; from t = 0.01 s {err_late:.4f} m, {100 * err_late / rref:.1f} %; "
+              f"mean {mean_err:.4f} m)")
+        ax.plot(ref[:, 0], ref[:, 1] * 1000, "k:", label="CFD-DEM, DEM_REF")
+        table.insert(1, ("DEM_REF", ref))
+    print_table(table)
     ax.set_xlabel("t after the jump (s)")
     ax.set_ylabel("bubble D_e (mm, per unit depth)")
     ax.set_title("jet-bubbling bed: SDPH against CFD-DEM (examples/jet-bed)")

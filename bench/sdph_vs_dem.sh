@@ -12,7 +12,8 @@
 # bench/sdph_vs_dem.py prints per run the wall time and CPU time on 2 ranks, grain- or
 # particle-steps per second, D_e(t) at the thermo samples, the detachment, the bed pressure
 # drop before the jump, max |D_e - D_e(DEM)| over the growth and the cost ratio DEM/SDPH,
-# and plots D_e(t) of all runs (bench/sdph_vs_dem.png, copied to doc/validation/figures).
+# and plots D_e(t) of all runs (OUT/sdph_vs_dem.png, copied to doc/validation/figures/FIG,
+# default sdph_vs_dem.png; DEM_REF=file compares the DEM series with another DEM run's).
 #   bench/sdph_vs_dem.sh [lmp] ; PPC="1 2 3 4" TEND=0.07 OUT=dir NP=2 override;
 #   REUSE=1 keeps the runs of OUT whose log is complete, whatever their VINJ, and the
 #   poured bed OUT/dem_bed.data (the DEM run took 15-45 minutes here); SKIP_DEM=1 runs only
@@ -21,7 +22,11 @@
 #   long, tests/lammps/test_jet_bed.cpp), DEM for DEM_SETTLE (0.1 s at U_mf from the
 #   poured bed: it is over-carried, lifts and expands, and after 0.05 s it still swung,
 #   doc/validation/dem.md); both series count time from the jump.  VTK=1 writes the gas grids (DEM
-#   every 0.02 s, SDPH every 0.01 s) for porosity maps.
+#   every 0.02 s, SDPH every 0.01 s; with DTADAPT every 25 ppc^2 steps, about 3 ms) for
+#   porosity maps.  GASDT (default 4e-5 s) is the gas step of both models (jet_bed.in
+#   gasdt: DEM solves the gas every GASDT / 8e-6 steps, SDPH every ppc steps of GASDT / ppc);
+#   DTADAPT=f (default 0, the fixed step) runs SDPH with fix sdph/dt at f of the pair's
+#   time-step limit, at most GASDT / gasevery (in.sdph dtadapt), its runs ended by time.
 set -e
 here=$(cd "$(dirname "$0")/.." && pwd)
 lmp=${1:-$here/build/lmp}
@@ -31,22 +36,24 @@ NP=${NP:-2}
 VINJ=${VINJ:-10}
 DEM_SETTLE=${DEM_SETTLE:-0.1}
 SDPH_SETTLE=${SDPH_SETTLE:-0.1}
+GASDT=${GASDT:-4e-5}
+DTADAPT=${DTADAPT:-0}
 OUT=${OUT:-${TMPDIR:-/tmp}/sdph_vs_dem_bench}
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 cp "$here/examples/jet-bed/jet_bed.in" "$here/examples/jet-bed/in.dem" \
   "$here/examples/jet-bed/in.sdph" "$OUT/"    # LAMMPS reads its input as it goes
 cd "$OUT"
-complete() {
+complete() {    # a run that printed its result (the adaptive SDPH run has more Loop lines)
   [ "${REUSE:-0}" = 1 ] || return 1
-  n=$(grep -c '^Loop time' "$1" 2>/dev/null) || n=0
-  [ "$n" -ge 2 ]
+  grep -q '^JETBED [a-z]* result' "$1" 2>/dev/null
 }
 run() {    # run LOG INPUT VARS...
   log=$1 input=$2
   shift 2
   mpirun --allow-run-as-root --oversubscribe -np "$NP" "$lmp" -in "$input" "$@" \
-    -var pot "$here/potentials" -var tend "$TEND" -var vinj "$VINJ" -log "$log" -screen none
+    -var pot "$here/potentials" -var tend "$TEND" -var vinj "$VINJ" -var gasdt "$GASDT" \
+    -log "$log" -screen none
 }
 vtk_dem=0 vtk_sdph=0
 [ "${VTK:-0}" = 1 ] && vtk_dem=2500
@@ -59,11 +66,18 @@ if [ "${SKIP_DEM:-0}" != 1 ]; then
     -var settle "$DEM_SETTLE" -var thermo 250 -var series dem_bubble.txt -var vtk "$vtk_dem"
 fi
 for p in $PPC; do
-  [ "${VTK:-0}" = 1 ] && vtk_sdph=$((250 * p))
+  thermo=$((50 * p))    # 2 ms at the fixed step; 0: in.sdph takes 2 ms at its start's step
+  if [ "$DTADAPT" = 0 ]; then
+    [ "${VTK:-0}" = 1 ] && vtk_sdph=$((250 * p))
+  else
+    thermo=0
+    [ "${VTK:-0}" = 1 ] && vtk_sdph=$((25 * p * p))
+  fi
   complete "log.sdph$p" || run "log.sdph$p" in.sdph -var ppc "$p" -var settle "$SDPH_SETTLE" \
-    -var thermo $((50 * p)) -var series "sdph_bubble$p.txt" -var vtk "$vtk_sdph"
+    -var thermo "$thermo" -var series "sdph_bubble$p.txt" -var vtk "$vtk_sdph" \
+    -var dtadapt "$DTADAPT"
 done
 [ "${SKIP_DEM:-0}" = 1 ] && exit 0
 /usr/bin/python3 "$here/bench/sdph_vs_dem.py" "$OUT" $PPC
 mkdir -p "$here/doc/validation/figures"
-cp "$OUT/sdph_vs_dem.png" "$here/doc/validation/figures/sdph_vs_dem.png"
+cp "$OUT/sdph_vs_dem.png" "$here/doc/validation/figures/${FIG:-sdph_vs_dem.png}"
