@@ -26,7 +26,8 @@
 #   porosity maps.  GASDT (default 4e-5 s) is the gas step of both models (jet_bed.in
 #   gasdt: DEM solves the gas every GASDT / 8e-6 steps, SDPH every ppc steps of GASDT / ppc);
 #   DTADAPT=f (default 0, the fixed step) runs SDPH with fix sdph/dt at f of the pair's
-#   time-step limit, at most GASDT / gasevery (in.sdph dtadapt), its runs ended by time.
+#   time-step limit, at most GASDT / gasevery (in.sdph dtadapt), its runs ended by time,
+#   its series every 0.2 ms (in.sdph sample: its 2 ms thermo samples fall off the DEM's).
 set -e
 here=$(cd "$(dirname "$0")/.." && pwd)
 lmp=${1:-$here/build/lmp}
@@ -69,13 +70,13 @@ for p in $PPC; do
   thermo=$((50 * p))    # 2 ms at the fixed step; 0: in.sdph takes 2 ms at its start's step
   if [ "$DTADAPT" = 0 ]; then
     [ "${VTK:-0}" = 1 ] && vtk_sdph=$((250 * p))
-  else
-    thermo=0
+  else    # the series every 0.2 ms: the adaptive step's samples are off the DEM's
+    thermo=0 sample=2e-4
     [ "${VTK:-0}" = 1 ] && vtk_sdph=$((25 * p * p))
   fi
   complete "log.sdph$p" || run "log.sdph$p" in.sdph -var ppc "$p" -var settle "$SDPH_SETTLE" \
     -var thermo "$thermo" -var series "sdph_bubble$p.txt" -var vtk "$vtk_sdph" \
-    -var dtadapt "$DTADAPT"
+    -var dtadapt "$DTADAPT" -var sample "${sample:-0}"
 done
 [ "${SKIP_DEM:-0}" = 1 ] && exit 0
 /usr/bin/python3 "$here/bench/sdph_vs_dem.py" "$OUT" $PPC
