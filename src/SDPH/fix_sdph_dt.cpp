@@ -20,9 +20,9 @@
    SDPH package for LAMMPS: fix sdph/dt (doc/fix_sdph_dt.rst).  The pair's limit (sound and
    diffusion, PHYSICS.md section 2) and the repulsive walls' (section 9) are already reduced
    over the ranks; this fix keeps their smallest value over each interval of N steps and, at
-   the end of the interval, sets the timestep of the next one.  The timestep changes only between intervals, so that with N a
-   multiple of fix fvm/gas's every a gas step of `every` x dt covers particle steps of one
-   timestep.
+   the end of the interval, sets the timestep of the next one.  The timestep changes only
+   between intervals, so that with N a multiple of fix fvm/gas's every a gas step of `every`
+   x dt covers particle steps of one timestep.
 ------------------------------------------------------------------------- */
 
 #include "fix_sdph_dt.h"
