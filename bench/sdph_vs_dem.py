@@ -166,7 +166,7 @@ def main():
                   f"dtmax {float(dtmax):.3g} s (gas step at most {int(every) * float(dtmax):.3g} s); "
                   f"limit on the fill {float(limit0):.3g} s; {st} steps, mean step "
                   f"{log['simulated'] / st:.3g} s")
-        curve.append((ws, err, gpp))
+        curve.append((ws, err, gpp, err_late, mean_err))
         print(f"SDPH ppc {p} timing (mean over ranks): {breakdown(log)}; CPU use "
               + "/".join(f"{c:.0f}%" for c in log["cpu"]))
         # the paper's bed (2.46 million grains of 285 um, 0.5 m deep; 8800 SDPH particles at
@@ -201,12 +201,20 @@ def main():
     ax.set_ylabel("bubble D_e (mm, per unit depth)")
     ax.set_title("jet-bubbling bed: SDPH against CFD-DEM (examples/jet-bed)")
     ax.legend(fontsize=8)
-    ax2.loglog([c for c, _, _ in curve], [max(e, 1e-4) * 1000 for _, e, _ in curve], "b-o")
-    for c, e, g in curve:
-        ax2.annotate(f"{g:.0f} grains/particle", (c, max(e, 1e-4) * 1000), fontsize=7)
+    # the error against the cost, three ways: the max over the growth (set by the onset, the
+    # first 2 ms samples), the max from 0.01 s on, and the mean
+    costs = [c[0] for c in curve]
+    for k, (style, label) in enumerate([("b-o", "max over the growth"),
+                                        ("g-s", "max from t = 0.01 s"),
+                                        ("r-^", "mean")]):
+        ax2.semilogx(costs, [c[[1, 3, 4][k]] * 1000 for c in curve], style, label=label)
+    for c in curve:
+        ax2.annotate(f"{c[2]:.0f} grains/particle", (c[0], c[1] * 1000), fontsize=7,
+                     xytext=(3, 4), textcoords="offset points")
     ax2.axvline(wall_s, color="k", ls="--", label=f"CFD-DEM: {wall_s:.0f} s per simulated s")
+    ax2.set_ylim(bottom=0)
     ax2.set_xlabel("wall seconds per simulated second (each run on its ranks, see the table)")
-    ax2.set_ylabel("max |D_e - D_e(DEM)| over the growth (mm)")
+    ax2.set_ylabel("|D_e - D_e(DEM)| (mm)")
     ax2.legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(f"{out}/sdph_vs_dem.png", dpi=120)
