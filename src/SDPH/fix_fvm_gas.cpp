@@ -361,6 +361,26 @@ void FixFVMGas::follow_decomposition()
   load_state(state.data());
 }
 
+// An atom whose stencil reaches beyond the cells this rank stores: named with the rank's owned
+// cells and subdomain along each axis, so that a mismatch of the two (a decomposition the grid
+// did not follow) shows in the message.
+void FixFVMGas::stencil_outside_grid(int i, const double *x) const
+{
+  const Block &b = solver->block;
+  std::string extents;
+  for (int d = 0; d < domain->dimension; d++) {
+    const double h = b.h[d], lo = b.origin[d] + b.lo[d] * h;
+    extents += fmt::format("; {}: owned cells {}-{} of {} ({:.6g} to {:.6g} m, {} ghost cells "
+                           "each side), subdomain {:.6g} to {:.6g} m",
+                           "xyz"[d], b.lo[d], b.lo[d] + b.n[d] - 1, b.nglobal[d], lo,
+                           lo + b.n[d] * h, sdph::fvm::kGhost, domain->sublo[d], domain->subhi[d]);
+  }
+  error->one(FLERR,
+             "fix fvm/gas: atom {} at ({} {} {}) lies outside the grid cells its rank stores "
+             "(step {}{})",
+             atom->tag[i], x[0], x[1], x[2], update->ntimestep, extents);
+}
+
 // Every rank needs at least kGhost cells along each axis (the halo is that wide).  The bounds
 // are the same on every rank, so all of them stop together.
 void FixFVMGas::require_ghost_width(const std::array<std::vector<int>, 3> &bounds,
@@ -942,10 +962,7 @@ std::size_t FixFVMGas::make_stencils(const AtomArrays &a, bool only_without_stat
     pc.i = i;
     if (!sdph::fvm::make_particle_stencils(*solver, a.x[i], set.kernel, pc.st, pcs_generic[npc - 1],
                                            floor_layer))
-      error->one(FLERR,
-                 "fix fvm/gas: atom {} at ({} {} {}) lies outside the grid cells its rank "
-                 "stores",
-                 atom->tag[i], a.x[i][0], a.x[i][1], a.x[i][2]);
+      stencil_outside_grid(i, a.x[i]);
     pc.vs = a.rmass[i] / particle_rho_s(i, a);
     sdph::fvm::deposit_cell(b, pc.st, pc.vs / vcell, cell_solids);
   }

@@ -229,6 +229,7 @@ class FixFVMGas : public Fix {
   void set_ideal_density();
   // the cells of each rank along each axis, from the subdomain split (comm->xsplit, ...)
   std::array<std::vector<int>, 3> cell_bounds() const;
+  void stencil_outside_grid(int i, const double *x) const;    // error->one with the extents
   void require_ghost_width(const std::array<std::vector<int>, 3> &bounds, bool rebalanced) const;
   void follow_decomposition();
   void load_state(const double *list);
