@@ -32,19 +32,14 @@ namespace fvm {
 
   void GasEnergy::set_ideal_density(GasSolver &solver, double p_ref, double molar_mass) const
   {
-    const Block &b = s.block;
-    for_each_owned_cell(b, [&](std::size_t q) {
-      solver.rho[q] = ideal_gas_density(p_ref, molar_mass, T[q]);
-    });
-    for (int f = 0; f < 6; f++) {
-      solver.bc[f].density = ideal_gas_density(p_ref, molar_mass, bc[f].temp);
-      for (std::size_t p = 0; p < solver.bc[f].patches.size(); p++)
-        solver.bc[f].patches[p].density = ideal_gas_density(
-            p_ref, molar_mass,
-            patch_or_face_value(bc[f].patch_temp, static_cast<int>(p), bc[f].temp));
-    }
-    solver.variable_density = true;
-    solver.update_density();
+    solver.set_variable_density(
+        [&](std::size_t q) {
+          return ideal_gas_density(p_ref, molar_mass, T[q]);
+        },
+        [&](int f, int patch) {
+          return ideal_gas_density(p_ref, molar_mass,
+                                   patch_or_face_value(bc[f].patch_temp, patch, bc[f].temp));
+        });
   }
 
   void GasEnergy::update_ghosts()

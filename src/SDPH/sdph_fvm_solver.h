@@ -137,6 +137,22 @@ namespace fvm {
     // Variable density: after setting rho on the owned cells (and FaceBc / InletPatch
     // density on the inlets), fill its ghosts and the face densities rho_face.
     void update_density();
+    // Switch to variable density with rho = cell(q) on the owned cells q and the density of the
+    // entering gas inlet(f, p) on face f (p = -1) and on each of its inlet patches p, then
+    // update_density() (the ideal gas of sdph_fvm_energy.h, the mixture of sdph_fvm_species.h).
+    template <class Cell, class Inlet> void set_variable_density(Cell &&cell, Inlet &&inlet)
+    {
+      for_each_owned_cell(block, [&](std::size_t q) {
+        rho[q] = cell(q);
+      });
+      for (int f = 0; f < 6; f++) {
+        bc[f].density = inlet(f, -1);
+        for (std::size_t p = 0; p < bc[f].patches.size(); p++)
+          bc[f].patches[p].density = inlet(f, static_cast<int>(p));
+      }
+      variable_density = true;
+      update_density();
+    }
     // Whether the domain has an outlet (else it is closed or periodic: the gas mass is fixed).
     bool open() const { return has_outlet; }
     // Density of the gas entering through boundary face slot ijk (local indices) of the

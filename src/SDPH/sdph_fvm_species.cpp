@@ -55,21 +55,15 @@ namespace fvm {
       return ideal_gas_density(p_ref, mixture_molar_mass(y, vapour_molar_mass, air_molar_mass),
                                temp);
     };
-    for_each_owned_cell(s.block, [&](std::size_t q) {
-      solver.rho[q] = density(Y[q], energy.T[q]);
-    });
-    for (int f = 0; f < 6; f++) {
-      const ThermalBc &tb = energy.bc[f];
-      solver.bc[f].density = density(bc[f].y, tb.temp);
-      for (std::size_t p = 0; p < solver.bc[f].patches.size(); p++) {
-        const int patch = static_cast<int>(p);
-        solver.bc[f].patches[p].density =
-            density(patch_or_face_value(bc[f].patch_y, patch, bc[f].y),
-                    patch_or_face_value(tb.patch_temp, patch, tb.temp));
-      }
-    }
-    solver.variable_density = true;
-    solver.update_density();
+    solver.set_variable_density(
+        [&](std::size_t q) {
+          return density(Y[q], energy.T[q]);
+        },
+        [&](int f, int patch) {
+          const ThermalBc &tb = energy.bc[f];
+          return density(patch_or_face_value(bc[f].patch_y, patch, bc[f].y),
+                         patch_or_face_value(tb.patch_temp, patch, tb.temp));
+        });
   }
 
   void GasSpecies::update_ghosts()
