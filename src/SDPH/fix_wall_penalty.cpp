@@ -35,6 +35,7 @@
 #include "lammps_compat.h"
 #include "modify.h"
 #include "pair.h"
+#include "pair_sdph_ktgf.h"
 #include "region.h"
 #include "update.h"
 
@@ -126,8 +127,11 @@ FixWallPenalty::FixWallPenalty(LAMMPS *lmp, int narg, char **arg) :
     } else if (word == "eps_t") {
       error->all(FLERR, "{}: keyword eps_t is now spelled eps/t", cmd);
     } else if (word == "normal") {
-      const wp::Normal modes[2] = {wp::Normal::damper, wp::Normal::repulsive};
-      params.normal = modes[choice(iarg, {"damper", "repulsive"})];
+      // normal mirror: the paper's damper here, and the images of the bed across the
+      // plane in pair sdph/ktgf (sdph_mirror.h), which carry the load
+      const int mode = choice(iarg, {"damper", "repulsive", "mirror"});
+      params.normal = mode == 1 ? wp::Normal::repulsive : wp::Normal::damper;
+      mirror = mode == 2;
       iarg += 2;
     } else if (word == "stiffness") {
       need(iarg, 1);
@@ -170,6 +174,14 @@ FixWallPenalty::FixWallPenalty(LAMMPS *lmp, int narg, char **arg) :
   if (walls.empty()) error->all(FLERR, "{}: no wall given", cmd);
   if (eps_t_given && !noslip)
     error->all(FLERR, "{}: eps/t is meaningless with tangential freeslip", cmd);
+  if (mirror) {
+    for (const auto &wall : walls)
+      if (wall.is_region)
+        error->all(FLERR, "{}: normal mirror needs plane walls (xlo ... zhi), not region {}", cmd,
+                   wall.name);
+    if (wall_velocity[0] != 0.0 || wall_velocity[1] != 0.0 || wall_velocity[2] != 0.0)
+      error->all(FLERR, "{}: normal mirror needs walls at rest (vwall 0 0 0)", cmd);
+  }
   if (stiffness_given && params.normal != wp::Normal::repulsive)
     error->all(FLERR, "{}: stiffness needs normal repulsive (the damper has no stiffness)", cmd);
 
@@ -247,6 +259,14 @@ void FixWallPenalty::init()
       error->all(FLERR, "fix wall/penalty: region {} does not exist", wall.region_id);
   }
   find_smoothing_length();
+  mirror_pair = nullptr;
+  if (mirror) {
+    mirror_pair = dynamic_cast<PairSDPHKTGF *>(force->pair_match("sdph/ktgf", 0));
+    if (!mirror_pair)
+      error->all(FLERR,
+                 "fix wall/penalty: normal mirror needs pair_style sdph/ktgf (the images "
+                 "are its neighbours)");
+  }
   // Without eps/t the tangential penalty of a no-slip wall equals the normal one.
   if (!noslip)
     params.eps_tangential = 0.0;
@@ -516,7 +536,27 @@ void FixWallPenalty::post_force(int vflag)
       kick_work += kick * total[k] * v[i][k] + 0.5 * kick * kick * total[k] * total[k] / m;
     dissipated_local -= kick_work;
   }
+  if (mirror_pair) mirror_pair->add_mirror_loads(this, force_on_walls);
   if (repulsive) check_time_step();
+}
+
+/* ----------------------------------------------------------------------
+   normal mirror: the planes whose images pair sdph/ktgf adds (empty otherwise)
+------------------------------------------------------------------------- */
+
+std::vector<sdph::MirrorPlane> FixWallPenalty::mirror_planes() const
+{
+  std::vector<sdph::MirrorPlane> planes;
+  if (!mirror) return planes;
+  for (const auto &wall : walls) {
+    sdph::MirrorPlane plane;
+    plane.axis = wall.dim;
+    plane.position = wall.position0;
+    plane.side = wall.side;
+    plane.noslip = noslip;
+    planes.push_back(plane);
+  }
+  return planes;
 }
 
 /* ----------------------------------------------------------------------

@@ -32,6 +32,7 @@ FixStyle(wall/penalty,FixWallPenalty);
 #define LMP_FIX_WALL_PENALTY_H
 
 #include "fix.h"
+#include "sdph_mirror.h"
 #include "sdph_time_step.h"
 #include "sdph_wall_penalty.h"
 
@@ -57,6 +58,9 @@ class FixWallPenalty : public Fix {
   // the repulsion's time-step limit of the last force computation (the same on all ranks);
   // infinite without a repulsive contact (fix sdph/dt follows it)
   double time_step_limit() const;
+  // normal mirror: the walls as mirror planes for pair sdph/ktgf, in the order of the walls
+  // (empty for the other normal modes)
+  std::vector<sdph::MirrorPlane> mirror_planes() const;
 
  private:
   struct Wall {
@@ -74,6 +78,8 @@ class FixWallPenalty : public Fix {
   double h_keyword;    // smoothing length given with keyword h (0 = from the pair)
   bool noslip;         // tangential noslip (default) or freeslip
   bool eps_t_given;
+  bool mirror = false;    // normal mirror: the pair's images carry the load
+  class PairSDPHKTGF *mirror_pair = nullptr;
   bool stiffness_given;    // K of normal repulsive given (else g (H + 2h) at the first run)
   bool local_stiffness;    // stiffness local: K = g (H_i + 2h) per atom, H_i its depth
   double up[3];            // unit vector against gravity, and g (stiffness from gravity)

@@ -39,6 +39,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix.h"
+#include "fix_wall_penalty.h"
 #include "force.h"
 #include "lammps_compat.h"
 #include "memory.h"
@@ -557,6 +558,9 @@ void PairSDPHKTGF::init_style()
   comm_reverse = domain->dimension == 2 ? 4 : 9;
   comm_forward = domain->dimension == 2 ? stress_comm_size - 3 : stress_comm_size;
 
+  find_mirror_planes();
+  // F . r over the atoms would count an image's force without its partner: pairwise virial
+  no_virial_fdotr_compute = mirrors.empty() ? 0 : 1;
   neighbor->request(this, instance_me);
   dt_reported = dt_warned = false;
   time_step_tally.clear();
@@ -614,6 +618,12 @@ void PairSDPHKTGF::compute(int eflag, int vflag)
   // The two communications (and their waits for the other ranks) are timed as Comm, not
   // Pair: the Pair time is then each rank's own work, which fix balance weight time needs to
   // see an imbalance.
+  if (!mirrors.empty()) {
+    if (domain->dimension == 2)
+      mirror_gradient_pass<2>(newton);
+    else
+      mirror_gradient_pass<3>(newton);
+  }
   if (newton) {
     timer->stamp(Timer::PAIR);
     compat::reverse_comm(comm, this);    // gradient contributions of ghosts
@@ -854,6 +864,8 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
         force_pass_loop<DIM, decltype(heat)::value, decltype(work)::value, decltype(tally)::value>(
             newton_pair);
       });
+      if (!mirrors.empty())
+        mirror_force_pass<DIM, decltype(heat)::value, decltype(work)::value>(newton_pair);
     });
   });
 }
@@ -1028,6 +1040,162 @@ template <int DIM, bool HEAT> void PairSDPHKTGF::gather_force_data(int nsum)
     sums[i].dtheta = avec->dtheta[i];
     sums[i].dtemp = HEAT ? avec->dtemp[i] : 0.0;
   }
+}
+
+/* ----------------------------------------------------------------------
+   mirror boundaries (sdph_mirror.h): the images of the neighbours across each mirror plane
+   within 2h of a particle, added to the three passes as neighbours of that particle only
+------------------------------------------------------------------------- */
+
+// the planes of every fix wall/penalty with normal mirror
+void PairSDPHKTGF::find_mirror_planes()
+{
+  mirrors.clear();
+  mirror_owners.clear();
+  for (int f = 0; f < modify->nfix; f++) {
+    const auto *wall_fix = dynamic_cast<const FixWallPenalty *>(modify->fix[f]);
+    if (!wall_fix) continue;
+    const auto planes = wall_fix->mirror_planes();
+    for (std::size_t w = 0; w < planes.size(); w++) {
+      mirrors.push_back(planes[w]);
+      mirror_owners.emplace_back(wall_fix, static_cast<int>(w));
+    }
+  }
+  mirror_force.assign(3 * mirrors.size(), 0.0);
+}
+
+void PairSDPHKTGF::add_mirror_loads(const FixWallPenalty *wall_fix,
+                                    std::vector<double> &force_on_walls) const
+{
+  for (std::size_t p = 0; p < mirrors.size(); p++)
+    if (mirror_owners[p].first == wall_fix)
+      for (int k = 0; k < 3; k++)
+        force_on_walls[3 * mirror_owners[p].second + k] -= mirror_force[3 * p + k];
+}
+
+// fn(i, j, plane) for every listed pair (i, j) and every self pair (i, i) whose image
+// distance can be below 2h: |x_i - x_j'| >= d_i + d_j, so only particles within 2h of the
+// plane and pairs with d_i + d_j < 2h can have an image in range.  A particle beyond the
+// plane (d <= 0) has no images (the wall's repulsion brings it back).
+template <class Fn> void PairSDPHKTGF::for_each_mirror_pair(Fn fn)
+{
+  double **x = atom->x;
+  const double range = 2.0 * h;
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (const auto &plane : mirrors)
+    for (int ii = 0; ii < inum; ii++) {
+      const int i = ilist[ii];
+      const double di = plane.distance(x[i]);
+      if (di <= 0.0 || di >= range) continue;
+      fn(i, i, plane);
+      const int *jlist = firstneigh[i];
+      for (int jj = 0; jj < numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dj = plane.distance(x[j]);
+        if (dj > 0.0 && di + dj < range) fn(i, j, plane);
+      }
+    }
+}
+
+template <int DIM> void PairSDPHKTGF::mirror_gradient_pass(int newton_pair)
+{
+  double **x = atom->x, **vest = atom->vest;
+  const double *volume = particle_volume.data();
+  const int nlocal = atom->nlocal;
+  const double cutsq_all = 4.0 * h * h;
+  // (grad v)_i += (m_j/rho_j) (v_j' - v_i) (x) grad_i W(x_i - x_j')
+  auto image_on = [&](int i, int j, const sdph::MirrorPlane &plane) {
+    double xj[DIM], vj[DIM], del[DIM];
+    sdph::mirror_position<DIM>(plane, x[j], xj);
+    sdph::mirror_velocity<DIM>(plane, vest[j], vj);
+    double rsq = 0.0;
+    for (int a = 0; a < DIM; a++) {
+      del[a] = x[i][a] - xj[a];
+      rsq += del[a] * del[a];
+    }
+    if (rsq >= cutsq_all) return;
+    const double w = volume[j] * sdph::kernel_gradient_factor(kernel, std::sqrt(rsq), h, DIM);
+    for (int a = 0; a < DIM; a++)
+      for (int b = 0; b < DIM; b++) gradv[i][3 * a + b] += w * (vj[a] - vest[i][a]) * del[b];
+  };
+  for_each_mirror_pair([&](int i, int j, const sdph::MirrorPlane &plane) {
+    image_on(i, j, plane);
+    if (j != i && (newton_pair || j < nlocal)) image_on(j, i, plane);
+  });
+}
+
+template <int DIM, bool HEAT, bool WORK> void PairSDPHKTGF::mirror_force_pass(int newton_pair)
+{
+  double **f = atom->f;
+  auto *avec = AtomVecSDPH::of(atom);
+  double *drho = atom->drho, *dtheta = avec->dtheta, *dtemp = avec->dtemp;
+  const int nlocal = atom->nlocal;
+  constexpr int NS = DIM == 2 ? 3 : 6;
+  const double cutsq_all = 4.0 * h * h, eta2 = 0.01 * h * h;
+  const PassBuffers<DIM> &buf = buffers<DIM>();
+  const ForceSite<DIM> *site = buf.force_sites.data();
+  const HeatSite *heat_site = HEAT ? buf.heat_sites.data() : nullptr;
+  mirror_force.assign(3 * mirrors.size(), 0.0);
+
+  // the pair force and rates of i with the image j' of j, the same as with a neighbour
+  // (force_pass_loop) at x_j' with v_j' and R sigma_j R; on i only, the wall takes the
+  // reaction
+  auto image_on = [&](int i, int j, const sdph::MirrorPlane &plane, std::size_t p) {
+    const ForceSite<DIM> &si = site[i], &sj = site[j];
+    double xj[DIM], vj[DIM], sigma_j[NS], del[DIM], gw[DIM], vij[DIM], t[DIM];
+    sdph::mirror_position<DIM>(plane, sj.x, xj);
+    double rsq = 0.0;
+    for (int a = 0; a < DIM; a++) {
+      del[a] = si.x[a] - xj[a];
+      rsq += del[a] * del[a];
+    }
+    if (rsq >= cutsq_all) return;
+    sdph::mirror_velocity<DIM>(plane, sj.v, vj);
+    sdph::mirror_stress<DIM>(plane, sj.sigma_rho2, sigma_j);
+    const double wf = sdph::kernel_gradient_factor(kernel, std::sqrt(rsq), h, DIM);
+    double vr = 0.0, vgw = 0.0;
+    for (int a = 0; a < DIM; a++) {
+      gw[a] = del[a] * wf;
+      vij[a] = si.v[a] - vj[a];
+      vr += vij[a] * del[a];
+      vgw += vij[a] * gw[a];
+    }
+    const double inv_r2 = 1.0 / (rsq + eta2);
+    const double mu = h * std::min(vr, 0.0) * inv_r2;
+    const double pi_ij =
+        (-av_alpha * 0.5 * (si.c + sj.c) * mu + av_beta * mu * mu) * 2.0 / (si.rho + sj.rho);
+    pair_traction<DIM>(si.sigma_rho2, sigma_j, pi_ij, gw, t);
+    const double mm = si.m * sj.m;
+    double work = 0.0;
+    for (int a = 0; a < DIM; a++) {
+      f[i][a] += mm * t[a];
+      mirror_force[3 * p + a] += mm * t[a];    // a ghost's: summed into its owner
+      work += vij[a] * t[a];
+    }
+    work += (si.p_fr_rho2 + sj.p_fr_rho2) * vgw;
+    // the virial of a wall force, f . (x_i - x_plane) for the self image: half that of a pair
+    // with its partner at x_j', i's share of the pair in a system holding the images (so the
+    // virial pressure is that system's), all of it to i (i twice)
+    if (evflag)
+      ev_tally_xyz(i, i, nlocal, newton_pair, 0.0, 0.0, 0.5 * mm * t[0], 0.5 * mm * t[1],
+                   DIM == 3 ? 0.5 * mm * t[DIM - 1] : 0.0, del[0], del[1],
+                   DIM == 3 ? del[DIM - 1] : 0.0);
+    const double cond = rsq * wf * inv_r2 * si.inv_rho * sj.inv_rho;
+    drho[i] += sj.m * vgw;
+    if constexpr (WORK) dtheta[i] -= sj.m * work / 3.0;
+    dtheta[i] += 2.0 / 3.0 * sj.m * cond *
+        sdph::arithmetic_pair_conductivity(si.k_theta, sj.k_theta) * (si.theta - sj.theta);
+    if constexpr (HEAT)
+      dtemp[i] += sj.m * cond * sdph::harmonic_pair_conductivity(heat_site[i].k, heat_site[j].k) *
+          (heat_site[i].temp - heat_site[j].temp) * heat_site[i].inv_c;
+  };
+  for_each_mirror_pair([&](int i, int j, const sdph::MirrorPlane &plane) {
+    const auto p = static_cast<std::size_t>(&plane - mirrors.data());
+    image_on(i, j, plane, p);
+    if (j != i && (newton_pair || j < nlocal)) image_on(j, i, plane, p);
+  });
 }
 
 /* ----------------------------------------------------------------------

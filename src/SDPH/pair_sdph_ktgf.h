@@ -35,9 +35,11 @@ PairStyle(sdph/ktgf,PairSDPHKTGF);
 #include "pair.h"
 #include "sdph_kernel.h"
 #include "sdph_ktgf.h"
+#include "sdph_mirror.h"
 #include "sdph_time_step.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -68,6 +70,10 @@ class PairSDPHKTGF : public Pair {
   void report_time_step_excess();
   // "" or how often the timestep exceeded the limit in this run so far (every rank)
   std::string time_step_excess_summary() const;
+  // fix wall/penalty normal mirror (fix post_force): adds to force_on_walls (3 per wall of
+  // `wall_fix`) minus the force its walls' images exerted on this rank's particles
+  void add_mirror_loads(const class FixWallPenalty *wall_fix,
+                        std::vector<double> &force_on_walls) const;
   double memory_usage() override;
 
  private:
@@ -150,6 +156,16 @@ class PairSDPHKTGF : public Pair {
   template <int DIM, bool HEAT, bool WORK, bool TALLY> void force_pass_loop(int newton_pair);
   template <int DIM, bool HEAT> void gather_force_data(int nsum);
   void check_time_step(double, double, double);
+
+  // mirror boundaries (sdph_mirror.h): the planes, and the force their images exert on this
+  // rank's particles in the last force computation (3 per plane)
+  std::vector<sdph::MirrorPlane> mirrors;
+  std::vector<std::pair<const class FixWallPenalty *, int>> mirror_owners;    // fix, its wall
+  std::vector<double> mirror_force;
+  void find_mirror_planes();
+  template <class Fn> void for_each_mirror_pair(Fn fn);
+  template <int DIM> void mirror_gradient_pass(int newton_pair);
+  template <int DIM, bool HEAT, bool WORK> void mirror_force_pass(int newton_pair);
 };
 
 }    // namespace LAMMPS_NS

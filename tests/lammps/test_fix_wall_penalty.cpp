@@ -537,10 +537,10 @@ TEST(FixWallPenalty, SettledBedLoadsTheFloorWithItsWeight)
 // holds the deep particles of the wall layer closer to the side wall than the shallow ones,
 // the bed's edge leans and the pair's push normal to it lifts the layer), all walls
 // together within 2 % (measured 8e-6), the side walls carry a lateral load, no grain leaves.
-// The issue's 0.01 h in 1 s is not met against the side walls: measured 0.045 h (0.058 h
-// with the global K), bounded here at 0.07 h; it is a slow creep of the pseudo-fluid next
-// to the wall (doc/validation/wall_penalty.md: unchanged with 4 times the frictional
-// viscosity or half the timestep, larger with free-slip or frictional side walls).
+// Against these side walls the bed creeps 0.045 h in the second (0.058 h with the global K),
+// bounded here at 0.07 h: the pseudo-fluid's creep, which a bed without side walls shows as
+// well once its lattice is perturbed (0.1 h; doc/validation/wall_penalty.md).  Mirror side
+// walls hold the bed to 2.3e-7 h (test_fix_wall_penalty_mirror.cpp).
 namespace {
 
 struct RestingBed {
@@ -557,23 +557,7 @@ struct RestingBed {
 RestingBed resting_bed(bool side_walls, const std::string &log)
 {
   auto lmp = make_lammps(MPI_COMM_WORLD, {"-log", log});
-  commands(lmp.get(),
-           std::string("units si\ndimension 2\natom_style sdph\nboundary ") +
-               (side_walls ? "f" : "p") + R"( f p
-atom_modify map array
-lattice sq 0.0057 origin 0.5 0.7 0
-region box block 0 16 0 24 -0.5 0.5
-create_box 1 box
-region bed block 0 16 0 16 -0.5 0.5
-create_atoms 1 region bed
-set_sdph all mass $(0.55*3060*0.0057^2) rho $(0.55*3060) dmean 285e-6 theta 0 temp 300
-pair_style sdph/ktgf 0.00855 kernel wendland
-pair_coeff * * 3060 0.9 30 0.63 840 1.0
-fix int all sdph
-fix g all gravity 9.81 vector 0 -1 0
-fix 2d all enforce2d
-timestep 5e-5
-)");
+  commands(lmp.get(), resting_bed_scene(side_walls ? "f" : "p"));
   if (side_walls)
     commands(lmp.get(),
              "fix w all wall/penalty ylo EDGE xlo EDGE xhi EDGE normal repulsive stiffness local\n"
@@ -848,7 +832,14 @@ TEST(FixWallPenalty, BadInputGivesNamedErrors)
   expect_error("fix w all wall/penalty zlo 0.0 h 0.01 eps_t 3",
                "fix wall/penalty: keyword eps_t is now spelled eps/t");
   expect_error("fix w all wall/penalty zlo 0.0 h 0.01 normal spring",
-               "fix wall/penalty: normal must be damper or repulsive, not spring");
+               "fix wall/penalty: normal must be damper, repulsive or mirror, not spring");
+  expect_error("region r block 0.1 0.9 0.1 0.9 0.1 0.9\n"
+               "fix w all wall/penalty region r h 0.01 normal mirror",
+               "fix wall/penalty: normal mirror needs plane walls (xlo ... zhi), not region r");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 normal mirror vwall 0 0 1",
+               "fix wall/penalty: normal mirror needs walls at rest (vwall 0 0 0)");
+  expect_error("fix w all wall/penalty zlo 0.0 h 0.01 normal mirror\nrun 0",
+               "fix wall/penalty: normal mirror needs pair_style sdph/ktgf");
   expect_error("fix w all wall/penalty zlo 0.0 h 0.01 stiffness 5",
                "fix wall/penalty: stiffness needs normal repulsive");
   expect_error("fix w all wall/penalty zlo 0.0 h 0.01 normal repulsive stiffness 0",

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -232,4 +233,86 @@ TEST(FixWallPenaltyRanks, AdaptiveTimestepFollowsTheWallsOnBothRanks)
   EXPECT_EQ(same, static_cast<int>(a.size()));
   EXPECT_LT(smallest_wall, 0.5 * smallest_pair) << "the walls must bind, not the pair";
   EXPECT_LT(smallest_dt, 0.6 * smallest_wall) << "the timestep did not follow the walls";
+}
+
+// normal mirror on 2 ranks: a 2-D SDPH bed stirred by a velocity field between no-slip mirror
+// side walls on a repulsive floor, the ranks meeting at mid-height (processors 1 2), so that
+// image pairs of a particle and a ghost run along both walls.  1 and 2 ranks agree to
+// round-off (the sums' order differs): positions and velocities within 1e-10, the mirror
+// walls' loads within 1e-9 of the largest.
+namespace {
+
+const char *mirror_build = R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary f f p
+lattice sq 0.0057 origin 0.5 0.5 0
+region box block 0 12 0 16 -0.5 0.5
+create_box 1 box
+region bed block 0 12 0 12 -0.5 0.5
+create_atoms 1 region bed
+set_sdph all mass $(0.55*3060*0.0057^2) rho $(0.55*3060) dmean 285e-6 theta 1e-3 temp 300
+variable vx atom 0.3*sin(x/0.01+y/0.013)
+variable vy atom 0.2*cos(x/0.007-y/0.011)
+velocity all set v_vx v_vy 0 units box
+)";
+
+const char *mirror_run = R"(
+pair_style sdph/ktgf 0.00855 kernel wendland
+pair_coeff * * 3060 0.9 30 0.63 840 1.0
+fix int all sdph
+fix 2d all enforce2d
+fix g all gravity 9.81 vector 0 -1 0
+fix floor all wall/penalty ylo EDGE normal repulsive
+fix m all wall/penalty xlo EDGE xhi EDGE normal mirror
+timestep 5e-5
+run 600
+)";
+
+}    // namespace
+
+TEST(FixWallPenaltyRanks, OneAndTwoRanksAgreeWithMirrorWalls)
+{
+  ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
+  const std::string data = scene_data_file("wall_mirror_ranks", mirror_build, "mirror.data");
+  const std::string read = "units si\ndimension 2\natom_style sdph\natom_modify map array\n"
+                           "boundary f f p\n";
+  auto [serial, parallel] = serial_and_parallel(
+      read + "read_data " + data + "\n", read + "processors 1 2 1\nread_data " + data + "\n");
+  const auto start = gather_atoms(parallel.get(), {"y"});
+  commands(serial.get(), mirror_run);
+  commands(parallel.get(), mirror_run);
+  const std::vector<std::string> fields = {"x", "y", "vx", "vy"};
+  const auto one = gather_atoms(serial.get(), fields);
+  const auto two = gather_atoms(parallel.get(), fields);
+  ASSERT_EQ(one.size(), 144u);
+  ASSERT_EQ(two.size(), one.size());
+  double largest = 0.0, speed = 0.0;
+  int crossed = 0;    // between the ranks' halves, y = 0.0456 m
+  for (const auto &[id, a] : one) {
+    const auto &b = two.at(id);
+    if ((start.at(id)[0] - 0.0456) * (a[1] - 0.0456) < 0.0) crossed++;
+    speed = std::max(speed, std::hypot(a[2], a[3]));
+    largest = std::max({largest, std::fabs(a[0] - b[0]), std::fabs(a[1] - b[1])});
+    largest = std::max({largest, std::fabs(a[2] - b[2]), std::fabs(a[3] - b[3])});
+  }
+  auto *m1 = serial->modify->fix[serial->modify->find_fix("m")];
+  auto *m2 = parallel->modify->fix[parallel->modify->find_fix("m")];
+  double load = 0.0, load_diff = 0.0;
+  for (int k = 0; k < 6; k++) {
+    load = std::max(load, std::fabs(m1->compute_vector(k)));
+    load_diff = std::max(load_diff, std::fabs(m1->compute_vector(k) - m2->compute_vector(k)));
+  }
+  if (world_rank() == 0)
+    std::printf("[ measured ] mirror walls on 1 and 2 ranks: largest difference of x, v %.3g "
+                "(largest speed %.3g m/s, %d atoms crossed between the ranks); wall loads %.6g "
+                "N/m, difference %.3g\n",
+                largest, speed, crossed, load, load_diff);
+  EXPECT_GT(speed, 0.01) << "the bed must move";
+  EXPECT_GT(crossed, 0) << "atoms must change ranks";
+  EXPECT_GT(load, 1.0) << "the bed presses on its mirror walls";
+  EXPECT_LT(largest, 1e-10);
+  EXPECT_LT(load_diff, 1e-9 * load);
 }

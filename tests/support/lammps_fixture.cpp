@@ -205,6 +205,25 @@ AtomDifferences planar_atom_differences(const std::map<long, std::vector<double>
   return d;
 }
 
+std::string resting_bed_scene(const std::string &x_boundary)
+{
+  return "units si\ndimension 2\natom_style sdph\nboundary " + x_boundary + R"( f p
+atom_modify map array
+lattice sq 0.0057 origin 0.5 0.7 0
+region box block 0 16 0 24 -0.5 0.5
+create_box 1 box
+region bed block 0 16 0 16 -0.5 0.5
+create_atoms 1 region bed
+set_sdph all mass $(0.55*3060*0.0057^2) rho $(0.55*3060) dmean 285e-6 theta 0 temp 300
+pair_style sdph/ktgf 0.00855 kernel wendland
+pair_coeff * * 3060 0.9 30 0.63 840 1.0
+fix int all sdph
+fix g all gravity 9.81 vector 0 -1 0
+fix 2d all enforce2d
+timestep 5e-5
+)";
+}
+
 std::string case_a_column_scene()
 {
   return R"(

@@ -76,6 +76,12 @@ std::pair<Lammps, Lammps> serial_and_parallel(const std::string &serial_script,
 // pair sdph/ktgf (h 1.5 spacings, Wendland) with the case-A material; no fixes.
 std::string case_a_column_scene();
 
+// The resting bed of the wall tests (2-D): 16 x 16 SDPH particles of the paper's grains
+// (spacing 5.7 mm, alpha_s 0.55, the bottom row at 0.7 spacings), pair sdph/ktgf (h 1.5
+// spacings, Wendland), fix sdph, gravity, dt 5e-5 s; the box 16 x 24 spacings, with x
+// boundary `x_boundary` ("p" or "f"); no walls.
+std::string resting_bed_scene(const std::string &x_boundary);
+
 // Rank and size of MPI_COMM_WORLD.
 int world_rank();
 int world_size();
