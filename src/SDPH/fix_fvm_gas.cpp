@@ -36,6 +36,7 @@
 #include "math_const.h"
 #include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "pair.h"
 #include "timer.h"
 #include "update.h"
@@ -325,16 +326,24 @@ FixFVMGas::AtomArrays FixFVMGas::atom_arrays() const
 ------------------------------------------------------------------------- */
 
 // Rank m along axis d owns the cells [bounds[d][m], bounds[d][m+1]): those whose centres lie
-// in its subdomain.  The split is the same on every rank, so are these.
+// in its subdomain shifted up by half the neighbour skin.  Between reneighbourings an atom can
+// be up to half the skin beyond its subdomain; past the high side, in the upper half of the
+// first cell the rank does not own, its stencil and the pressure gradient's face window would
+// reach one face further than the halo (kGhost) holds.  The shift keeps such an atom in that
+// cell's lower half; at the low side the halo has room for it (the shift is at most a quarter
+// cell).  The split is the same on every rank, so are these.
 std::array<std::vector<int>, 3> FixFVMGas::cell_bounds() const
 {
   const double *split[3] = {comm->xsplit, comm->ysplit, comm->zsplit};
+  const double prd[3] = {domain->xprd, domain->yprd, domain->zprd};
   std::array<std::vector<int>, 3> bounds;
   for (int d = 0; d < domain->dimension; d++) {
     const int np = comm->procgrid[d];
+    const double shift = std::min(0.5 * neighbor->skin * set.ncells[d] / prd[d], 0.25);    // cells
     bounds[d].resize(np + 1);
     for (int m = 0; m < np; m++)
-      bounds[d][m] = static_cast<int>(std::ceil(split[d][m] * set.ncells[d] - 0.5));
+      bounds[d][m] =
+          m == 0 ? 0 : static_cast<int>(std::ceil(split[d][m] * set.ncells[d] - 0.5 + shift));
     bounds[d][np] = set.ncells[d];
   }
   return bounds;

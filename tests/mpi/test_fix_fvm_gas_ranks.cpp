@@ -3,6 +3,9 @@
 // its measured value, at least 1e-14.
 #include "lammps_fixture.h"
 
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
 #include "fix.h"
 #include "fix_fvm_gas.h"
 #include "lammps.h"
@@ -12,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace sdph_test;
 
@@ -242,4 +246,55 @@ run 30
   EXPECT_LT(worst, 1e-14);
   EXPECT_NEAR(dp2, dp1, 1e-14 * std::fabs(dp1));
   EXPECT_GT(std::fabs(dp1), 1.0);
+}
+
+// Between reneighbourings an atom may be up to half the skin beyond its rank's subdomain.  Here
+// the cut (balance) lies 0.1 mm below the centre of a cell, and an atom of rank 0 moves across
+// it into the upper half of that cell, 0.6 mm beyond its subdomain (skin 2 mm): its coupling
+// stencil and the face window of the pressure gradient reach one face further than a halo of
+// 3 cells holds beyond the cells whose centres lie in the subdomain.  The grid's split is
+// shifted by half the skin, so the run goes on.  (Seen as the intermittent "lies outside the
+// grid cells its rank stores" of examples/bubble-orifice on 2 ranks with fix balance.  Without
+// the shift rank 0 stops with that error on step 11 while rank 1 waits: the test times out.)
+TEST(FixFvmGasRanks, AnAtomJustBeyondItsSubdomainStaysCoupled)
+{
+  ASSERT_EQ(world_size(), 2) << "run with mpirun -np 2";
+  auto lmp = make_lammps(MPI_COMM_WORLD);
+  commands(lmp.get(), R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary p f p
+processors 2 1 1
+region box block 0 0.12 0 0.24 -0.001 0.001
+create_box 1 box
+create_atoms 1 single 0.0645 0.05 0 units box
+create_atoms 1 single 0.03 0.05 0 units box
+create_atoms 1 single 0.09 0.05 0 units box
+set_sdph all dmean 285e-6 dvar 1e-10 rho 1500 mass 0.08 theta 1e-4
+velocity all set 0.5 0 0
+balance 1.0 x 0.5408
+pair_style zero 0.01
+pair_coeff * *
+neighbor 0.002 bin
+neigh_modify every 1 delay 0 check yes
+timestep 1e-4
+fix gas all fvm/gas cells 12 24 rho/s 3060 tol 1e-10 iterations 1000 bc ylo inlet 0.3 bc yhi outlet 0
+fix nve all nve
+fix 2d all enforce2d
+run 16
+)");
+  // atom 1 is still rank 0's, past the cut at 0.0649 m and past the cell centre at 0.065 m
+  const int i = lmp->atom->map(1);
+  int beyond = 0;
+  if (i >= 0 && i < lmp->atom->nlocal && lmp->comm->me == 0)
+    beyond = lmp->atom->x[i][0] > 0.065 && lmp->atom->x[i][0] > lmp->domain->subhi[0];
+  int beyond_all = 0;
+  MPI_Allreduce(&beyond, &beyond_all, 1, MPI_INT, MPI_SUM, MPI_COMM_WORLD);
+  EXPECT_EQ(beyond_all, 1) << "atom 1 must be rank 0's and in the upper half of rank 1's cell";
+  const std::string message = error_message([&] {
+    commands(lmp.get(), "run 30");
+  });
+  EXPECT_EQ(message, "");
 }
