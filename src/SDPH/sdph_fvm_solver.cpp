@@ -290,6 +290,22 @@ namespace fvm {
     }
   }
 
+  // Within a gas step only p and u change (the fractions and densities are the step's):
+  // their ghosts, and with_dcoef the SIMPLEC coefficients' for the pressure correction, in
+  // one exchange.
+  void GasSolver::update_flow_ghosts(bool with_dcoef)
+  {
+    double *fields[1 + 2 * 3];
+    int count = 0;
+    fields[count++] = p.data();
+    for (int d = 0; d < block.dim; d++) fields[count++] = u[d].data();
+    if (with_dcoef)
+      for (int d = 0; d < block.dim; d++) fields[count++] = dcoef[d].data();
+    ex.fill_halo(block, fields, count);
+    fill_bc(p, Kind::pressure, -1);
+    for (int d = 0; d < block.dim; d++) fill_bc(u[d], Kind::velocity, d);
+  }
+
   double GasSolver::local_gas_mass() const
   {
     return local_gas_mass(alpha, rho);
@@ -673,8 +689,9 @@ namespace fvm {
 
   // Every rank adds its rows of the coarsest operator into the lower band of the whole
   // level's matrix; one global sum (each entry has one contributor, so the sum is exact and
-  // the same on all ranks); then the factorisation.
-  void GasSolver::factor_direct_coarse()
+  // the same on all ranks), which also carries the caller's `count` values `extra`; then the
+  // factorisation.
+  void GasSolver::factor_direct_coarse(double *extra, int count)
   {
     const Level &C = mg.back();
     const Block &cb = C.b;
@@ -706,7 +723,12 @@ namespace fvm {
                 a[0] -= coupling;
             }
         }
+    const std::size_t rows = direct.factor.size();
+    direct.factor.insert(direct.factor.end(), extra, extra + count);
     ex.sum(direct.factor.data(), static_cast<int>(direct.factor.size()));
+    std::copy(direct.factor.begin() + static_cast<std::ptrdiff_t>(rows), direct.factor.end(),
+              extra);
+    direct.factor.resize(rows);
     band_cholesky(direct.factor, total, direct.band);
   }
 
@@ -730,7 +752,7 @@ namespace fvm {
   // Galerkin coarse operators P^T A P with piecewise-constant P on box aggregates: the coarse
   // diagonal is the sum of the fine diagonals minus the couplings inside the aggregate, the
   // coarse neighbour coefficient the sum of the fine couplings across the aggregate face.
-  void GasSolver::coarse_operators()
+  void GasSolver::coarse_operators(double *extra, int count)
   {
     mg[0].A = pc;
     for (std::size_t l = 1; l < mg.size(); l++) {
@@ -769,21 +791,25 @@ namespace fvm {
         for (auto &a : C.A.an) a[c] *= 0.5;
       }
     }
-    if (direct.active) factor_direct_coarse();
+    if (direct.active)
+      factor_direct_coarse(extra, count);
+    else if (count > 0)
+      ex.sum(extra, count);
   }
 
   // Red-black Gauss-Seidel half sweeps (colour by local index parity; each half sweep sees
   // the other colour's newest values, also across ranks through the halo).  A forward sweep
   // (red, black) before the coarse correction and a backward one (black, red) after it keep
   // the V-cycle symmetric, as CG needs.
-  void GasSolver::smooth(Level &L, int sweeps, bool zero_start, bool backward)
+  void GasSolver::smooth(Level &L, int sweeps, bool zero_start, bool backward, bool halo_current)
   {
     const Block &b = L.b;
     if (zero_start) std::fill(L.z.begin(), L.z.end(), 0.0);
     for (int it = 0; it < sweeps; it++)
       for (int half = 0; half < 2; half++) {
         const int colour = backward ? 1 - half : half;
-        if (!(zero_start && it == 0 && half == 0)) ex.fill_inner_halo(b, L.z.data());
+        if (!((zero_start || halo_current) && it == 0 && half == 0))
+          ex.fill_inner_halo(b, L.z.data());
         for (int k = 0; k < b.n[2]; k++)
           for (int j = 0; j < b.n[1]; j++) {
             const int i0 = (j + k + colour) & 1;
@@ -827,7 +853,45 @@ namespace fvm {
     vcycle(l + 1);
     for (std::size_t c = 0; c < L.b.size; c++)
       if (L.mask[c]) L.z[c] += C.z[C.parent[c]];
-    smooth(L, 1, false, true);
+    // above the direct solve the ghosts can be corrected here too: no exchange before the
+    // backward smoothing
+    const bool above_direct = direct.active && l + 2 == mg.size();
+    if (above_direct) correct_inner_halo_from_direct(L);
+    smooth(L, 1, false, true, above_direct);
+  }
+
+  // The coarse correction of the level just above the direct coarse solve, on the inner
+  // ghost layer (the one fill_inner_halo refreshes: towards a neighbour rank or a periodic
+  // image) from the whole level's coarse solution that every rank holds (direct.rhs): the
+  // neighbour adds the same value to the same (exchanged) cell, so the ghost ends up as the
+  // exchange would make it, bit for bit, and the backward smoothing needs no exchange
+  // first.  Needs the ghosts current before (apply_on filled them after the pre-smoothing).
+  void GasSolver::correct_inner_halo_from_direct(Level &L)
+  {
+    const Level &C = mg.back();
+    const Block &b = L.b;
+    for (int d = 0; d < b.dim; d++)
+      for (int side = 0; side < 2; side++) {
+        if (!b.periodic[d] && (side == 0 ? b.at_low(d) : b.at_high(d))) continue;
+        int lo[3] = {0, 0, 0}, hi[3] = {b.n[0], b.n[1], b.n[2]};
+        lo[d] = side == 0 ? -1 : b.n[d];
+        hi[d] = lo[d] + 1;
+        // the neighbour's last (low side) or first (high side) coarse cell along d
+        int gd = side == 0 ? direct.offset[d] - 1 : direct.offset[d] + C.b.n[d];
+        if (b.periodic[d]) gd = (gd + direct.n[d]) % direct.n[d];
+        for (int k = lo[2]; k < hi[2]; k++)
+          for (int j = lo[1]; j < hi[1]; j++)
+            for (int i = lo[0]; i < hi[0]; i++) {
+              const int ijk[3] = {i, j, k};
+              std::size_t g[3];
+              for (int e = 0; e < 3; e++)
+                g[e] = static_cast<std::size_t>(e == d ? gd
+                                                       : direct.offset[e] + C.aggregate(e, ijk[e]));
+              const std::size_t row =
+                  g[0] + static_cast<std::size_t>(direct.n[0]) * (g[1] + direct.n[1] * g[2]);
+              L.z[b.idx(i, j, k)] += direct.rhs[row];
+            }
+      }
   }
 
   double GasSolver::local_dot(const std::vector<double> &a, const std::vector<double> &b,
@@ -850,8 +914,26 @@ namespace fvm {
   // message and one reduction serve all of them, and the reductions of each iteration are
   // grouped into three (r0.v; s.s, t.s, t.t; r.r, r0.r), since the gas step is bound by
   // their latency.  Each system stops on its own criterion; the iterates are those of
-  // separate solves.  Returns the largest iteration count.
-  int GasSolver::solve_momentum(double rtol, int maxit)
+  // separate solves.  The initial residuals r = rhs - A u and this rank's parts of their
+  // squared norms (rr[d]) come first, from momentum_start, whose caller sums them with its
+  // own reduction: u's ghosts are current (the last update_ghosts or update_flow_ghosts), so
+  // neither needs an exchange or a reduction of its own.  Returns the largest iteration count.
+  void GasSolver::momentum_start(double *rr)
+  {
+    const Block &b = block;
+    for (int d = 0; d < b.dim; d++) {
+      multiply(b, mom[d], solved[d], u[d], mw.y[d]);
+      const std::vector<char> &mask = solved[d];
+      for (std::size_t c = 0; c < b.size; c++) {
+        mw.r[d][c] = mask[c] ? mom[d].rhs[c] - mw.y[d][c] : 0.0;
+        mw.r0[d][c] = mw.r[d][c];
+        mw.p[d][c] = mw.v[d][c] = 0.0;
+      }
+      rr[d] = local_dot(mw.r[d], mw.r[d], solved[d]);
+    }
+  }
+
+  int GasSolver::solve_momentum(double rtol, int maxit, const double *rr)
   {
     const Block &b = block;
     const std::size_t n = b.size;
@@ -864,25 +946,13 @@ namespace fvm {
         if (which[d]) halo[count++] = (mw.*field)[d].data();
       ex.fill_halo(b, halo, count, 1);    // the five-point operator reads one layer
     };
-    bool active[3] = {false, false, false}, all[3] = {true, true, true};
+    bool active[3] = {false, false, false};
     double r0n[3] = {0, 0, 0}, rho_old[3] = {1, 1, 1}, rho_new[3] = {0, 0, 0};
     double alpha[3] = {1, 1, 1}, omega[3] = {1, 1, 1}, red[9];
-    for (int d = 0; d < dim; d++) mw.x[d].swap(u[d]);    // solve in place, u exchanged below
-    exchange_all(&MomentumWork::x, all);
+    for (int d = 0; d < dim; d++) mw.x[d].swap(u[d]);    // solve in place
     for (int d = 0; d < dim; d++) {
-      multiply(b, mom[d], solved[d], mw.x[d], mw.y[d]);
-      const std::vector<char> &mask = solved[d];
-      for (std::size_t c = 0; c < n; c++) {
-        mw.r[d][c] = mask[c] ? mom[d].rhs[c] - mw.y[d][c] : 0.0;
-        mw.r0[d][c] = mw.r[d][c];
-        mw.p[d][c] = mw.v[d][c] = 0.0;
-      }
-      red[d] = local_dot(mw.r[d], mw.r[d], solved[d]);
-    }
-    ex.sum(red, dim);
-    for (int d = 0; d < dim; d++) {
-      r0n[d] = std::sqrt(red[d]);
-      rho_new[d] = red[d];    // r0 = r
+      r0n[d] = std::sqrt(rr[d]);
+      rho_new[d] = rr[d];    // r0 = r
       active[d] = r0n[d] > 0.0;
     }
     int it = 0, worst = 0;
@@ -980,7 +1050,8 @@ namespace fvm {
   // closed or fully periodic domain makes it singular: the right-hand side is projected onto
   // the range and the mean of the solution removed.
   int GasSolver::pcg(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
-                     double rtol, double atol, int maxit, bool singular)
+                     double rtol, double atol, int maxit, bool singular, bool operators_ready,
+                     const double *r0_squared)
   {
     const std::size_t n = block.size;
     const Block &b = block;
@@ -1000,13 +1071,13 @@ namespace fvm {
     }
     std::fill(x.begin(), x.end(), 0.0);
     for (std::size_t c = 0; c < n; c++) kr[c] = mask[c] ? rhs[c] : 0.0;
-    const double r0n = std::sqrt(dot(kr, kr, mask));
+    const double r0n = std::sqrt(r0_squared ? *r0_squared : dot(kr, kr, mask));
     const double target = std::max(rtol * r0n, atol);
     // a non-finite residual (the caller's fields overflowed) ends the solve at once: the
     // fix's check of the fields then stops the run, instead of 5000 iterations on NaN
     if (r0n <= target || !std::isfinite(r0n)) return 0;
     const bool use_mg = settings.multigrid && &s == &pc && !mg.empty();
-    if (use_mg) coarse_operators();
+    if (use_mg && !operators_ready) coarse_operators();
     auto precondition = [&]() {
       if (use_mg) {
         mg[0].r = kr;
@@ -1064,8 +1135,6 @@ namespace fvm {
   {
     const Block &b = block;
     const double V = b.cell_volume();
-    double *dc[3] = {dcoef[0].data(), dcoef[1].data(), dcoef[2].data()};
-    ex.fill_halo(b, dc, b.dim);
     double imb_sum = 0.0, ref = 0.0;
     for (int k = 0; k < b.n[2]; k++)
       for (int j = 0; j < b.n[1]; j++)
@@ -1110,11 +1179,17 @@ namespace fvm {
           pc.rhs[c] = -m;
           imb_sum += std::fabs(m);
         }
-    // the gas inventory (for the reference below) in the same reduction
-    double sums[4] = {imb_sum, ref, 0.0, local_gas_mass()};
+    // the gas inventory (for the reference below), the squared norm of the CG's first
+    // residual (the right-hand side) and the rows of the multigrid's direct coarse solve in the
+    // same reduction
+    double sums[5] = {imb_sum, ref, 0.0, local_gas_mass(), local_dot(pc.rhs, pc.rhs, owned_cells)};
     for (std::size_t c = 0; c < b.size; c++)
       if (owned_cells[c]) sums[2] += pc.rhs[c];
-    ex.sum(sums, 4);
+    const bool use_mg = settings.multigrid && !mg.empty();
+    if (use_mg)
+      coarse_operators(sums, 5);
+    else
+      ex.sum(sums, 5);
     if (!has_outlet) {
       // closed or periodic: the mean imbalance is the round-off of sum(alpha - alpha_old),
       // which no velocity can remove; measure the residual without it
@@ -1134,8 +1209,9 @@ namespace fvm {
     // so that the gas mass balance closes to round-off
     const bool last = final_iteration_u && residual < settings.tolerance;
     const double rtol = last ? settings.pressure_rtol : settings.pressure_rtol_inner;
-    iterations += pcg(pc, owned_cells, pcorr, rtol, 1e-15 * inventory_rate,
-                      settings.max_pressure_iterations, !has_outlet);
+    iterations +=
+        pcg(pc, owned_cells, pcorr, rtol, 1e-15 * inventory_rate, settings.max_pressure_iterations,
+            !has_outlet, use_mg, has_outlet ? &sums[4] : nullptr);
     ex.fill_halo(b, pcorr.data());
     fill_bc(pcorr, Kind::pcorr, -1);
     for (int d = 0; d < b.dim; d++) {
@@ -1145,7 +1221,7 @@ namespace fvm {
     }
     for (std::size_t c = 0; c < b.size; c++)
       if (owned_cells[c]) p[c] += pcorr[c];
-    update_ghosts();
+    update_flow_ghosts(false);
     return residual;
   }
 
@@ -1187,17 +1263,21 @@ namespace fvm {
     const Block &b = block;
     for (int d = 0; d < b.dim; d++) u_old[d] = u[d];
     update_ghosts();
-    rep.inventory_before = ex.sum(local_gas_mass(alpha_old, rho_old));
+    // alpha_old and rho_old do not change in the step: summed with the balances at its end
+    const double inventory_before = local_gas_mass(alpha_old, rho_old);
     for (int it = 1; it <= settings.max_iterations; it++) {
       rep.iterations = it;
       double res = 0.0, ref = 0.0;
       for (int d = 0; d < b.dim; d++) res += assemble_momentum(d, dt, ref);
-      double rr[2] = {res, ref};
-      ex.sum(rr, 2);
+      // the momentum residual and the norms of the momentum solves' first residuals summed in
+      // one reduction (the gas step is bound by the latency of its reductions)
+      double rr[2 + 3] = {res, ref, 0.0, 0.0, 0.0};
+      momentum_start(rr + 2);
+      ex.sum(rr, 2 + b.dim);
       rep.residual_u = rr[1] > 0 ? rr[0] / rr[1] : 0.0;
       if (!std::isfinite(rep.residual_u)) break;    // overflowed: the caller's check stops the run
-      solve_momentum(settings.momentum_rtol, settings.max_momentum_iterations);
-      update_ghosts();
+      solve_momentum(settings.momentum_rtol, settings.max_momentum_iterations, rr + 2);
+      update_flow_ghosts(true);
       rep.residual_c =
           pressure_correction(dt, rep.pressure_iterations, rep.residual_u < settings.tolerance);
       if (rep.residual_u < settings.tolerance && rep.residual_c < settings.tolerance) {
@@ -1205,12 +1285,14 @@ namespace fvm {
         break;
       }
     }
-    double flows[4] = {0.0, 0.0, local_gas_mass(), 0.0};    // in, out, inventory, source
+    // in, out, inventory, source, inventory before
+    double flows[5] = {0.0, 0.0, local_gas_mass(), 0.0, inventory_before};
     local_boundary_flow(flows);
     if (!drag.mass.empty())
       for (std::size_t c = 0; c < b.size; c++)
         if (owned_cells[c]) flows[3] += drag.mass[c];
-    ex.sum(flows, 4);
+    ex.sum(flows, 5);
+    rep.inventory_before = flows[4];
     rep.mass_in = flows[0] * dt;
     rep.mass_out = flows[1] * dt;
     rep.inventory_after = flows[2];

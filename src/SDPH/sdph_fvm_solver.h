@@ -251,9 +251,15 @@ namespace fvm {
     // y = A x on the cells of mask (x's ghost layer already filled)
     static void multiply(const Block &b, const Stencil &s, const std::vector<char> &mask,
                          const std::vector<double> &x, std::vector<double> &y);
-    int solve_momentum(double rtol, int maxit);
+    void momentum_start(double *rr);
+    int solve_momentum(double rtol, int maxit, const double *rr);
+    // operators_ready: the multigrid's coarse operators are built for s (coarse_operators and
+    // factor_direct_coarse done); r0_squared: the summed squared norm of the masked right-hand
+    // side when the caller has it (nullptr: computed here; not for a singular system)
     int pcg(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x, double rtol,
-            double atol, int maxit, bool singular);
+            double atol, int maxit, bool singular, bool operators_ready = false,
+            const double *r0_squared = nullptr);
+    void update_flow_ghosts(bool with_dcoef);
     double local_dot(const std::vector<double> &a, const std::vector<double> &b,
                      const std::vector<char> &mask) const;    // this rank's part
     double dot(const std::vector<double> &a, const std::vector<double> &b,
@@ -296,12 +302,18 @@ namespace fvm {
       }
     } direct;
     void setup_direct_coarse();
-    void factor_direct_coarse();
+    // sums the coarsest level's rows (assembled by coarse_operators) over the ranks, with the
+    // caller's `count` further values appended to the same reduction, and factors them
+    void factor_direct_coarse(double *extra = nullptr, int count = 0);
     void solve_direct_coarse(Level &L);
     void build_hierarchy();
-    void coarse_operators();
-    void smooth(Level &L, int sweeps, bool zero_start, bool backward);
+    // Galerkin operators of the coarse levels from pc; `count` values of the caller summed in
+    // the same reduction as the direct coarse rows (alone without the direct solve)
+    void coarse_operators(double *extra = nullptr, int count = 0);
+    // halo_current: L.z's inner ghost layer is current, the first half sweep needs no fill
+    void smooth(Level &L, int sweeps, bool zero_start, bool backward, bool halo_current = false);
     void vcycle(std::size_t l);
+    void correct_inner_halo_from_direct(Level &L);
     void apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
                   std::vector<double> &x, std::vector<double> &y);
   };
