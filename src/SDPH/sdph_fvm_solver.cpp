@@ -634,6 +634,76 @@ namespace fvm {
       mg.push_back(C);
     }
     setup_direct_coarse();
+    setup_ghost_rings();
+  }
+
+  // The cells of the two ghost rings around the owned block that other ranks (or the
+  // periodic image) own, and the colour their owner gives them (the red-black colouring is
+  // by local index parity, so a neighbour's colouring may be shifted against this rank's):
+  // one exchange per hierarchy.
+  void GasSolver::setup_ghost_rings()
+  {
+    const Block &b = block;
+    std::vector<double> parity(b.size, 0.0);
+    for_each_owned_cell(b, [&](std::size_t q, const int *ijk) {
+      parity[q] = (ijk[0] + ijk[1] + ijk[2]) & 1;
+    });
+    ex.fill_halo(b, parity.data());
+    ghost_colour.assign(b.size, 0);
+    for (auto &r : ghost_ring) r.clear();
+    for (int k = -b.g[2]; k < b.n[2] + b.g[2]; k++)
+      for (int j = -b.g[1]; j < b.n[1] + b.g[1]; j++)
+        for (int i = -b.g[0]; i < b.n[0] + b.g[0]; i++) {
+          const int ijk[3] = {i, j, k};
+          int dist = 0;
+          bool real = true;    // a cell of the grid (not beyond a non-periodic edge)
+          for (int d = 0; d < b.dim; d++) {
+            const int out = ijk[d] < 0 ? -ijk[d] : (ijk[d] >= b.n[d] ? ijk[d] - b.n[d] + 1 : 0);
+            dist = std::max(dist, out);
+            const int gl = b.lo[d] + ijk[d];
+            if (!b.periodic[d] && (gl < 0 || gl >= b.nglobal[d])) real = false;
+          }
+          if (!real || dist < 1 || dist > 2) continue;
+          const std::size_t c = b.idx(i, j, k);
+          ghost_colour[c] = parity[c] != 0.0 ? 1 : 0;
+          ghost_ring[dist - 1].push_back(c);
+        }
+  }
+
+  // The finest level's forward smoothing (from zero) with both half sweeps also done on the
+  // ghost rings, as their owners do them (each needs the residual and the operator there:
+  // ghost_smoothing): the ghosts then hold what the exchanges before the black half sweep
+  // and before the residual would bring, bit for bit, and neither is needed.  The ghosts of
+  // a colour are computed from the state before its half sweep (as their owner computes
+  // them, from the state it received), then the owned cells, then the ghosts are stored.
+  void GasSolver::presmooth_with_ghosts(Level &L)
+  {
+    std::fill(L.z.begin(), L.z.end(), 0.0);
+    for (int colour = 0; colour < 2; colour++) {
+      ghost_values.clear();
+      // red: both rings (the black half of ring 1 reads ring 2); black: ring 1
+      for (int ring = 0; ring < (colour == 0 ? 2 : 1); ring++)
+        for (std::size_t c : ghost_ring[ring])
+          if (ghost_colour[c] == colour) ghost_values.emplace_back(c, relaxed(L, c));
+      half_sweep(L, colour);
+      for (const auto &[c, v] : ghost_values) L.z[c] = v;
+    }
+  }
+
+  // y = A x on the ghost rings (x current on three ghost layers, A on the rings)
+  void GasSolver::multiply_on_rings(const Stencil &s, const std::vector<double> &x,
+                                    std::vector<double> &y) const
+  {
+    const Block &b = block;
+    for (const auto &ring : ghost_ring)
+      for (std::size_t c : ring) {
+        double v = s.ap[c] * x[c];
+        for (int e = 0; e < b.dim; e++) {
+          const int se = b.stride[e];
+          v -= s.an[2 * e][c] * x[c - se] + s.an[2 * e + 1][c] * x[c + se];
+        }
+        y[c] = v;
+      }
   }
 
   void GasSolver::setup_direct_coarse()
@@ -810,21 +880,34 @@ namespace fvm {
         const int colour = backward ? 1 - half : half;
         if (!((zero_start || halo_current) && it == 0 && half == 0))
           ex.fill_inner_halo(b, L.z.data());
-        for (int k = 0; k < b.n[2]; k++)
-          for (int j = 0; j < b.n[1]; j++) {
-            const int i0 = (j + k + colour) & 1;
-            const std::size_t row = b.idx(0, j, k);
-            for (int i = i0; i < b.n[0]; i += 2) {
-              const std::size_t c = row + i;
-              if (!L.mask[c]) continue;
-              double v = L.r[c];
-              for (int e = 0; e < b.dim; e++) {
-                const int se = b.stride[e];
-                v += L.A.an[2 * e][c] * L.z[c - se] + L.A.an[2 * e + 1][c] * L.z[c + se];
-              }
-              L.z[c] = v / L.A.ap[c];
-            }
-          }
+        half_sweep(L, colour);
+      }
+  }
+
+  // the Gauss-Seidel value of cell c from its neighbours' current values
+  double GasSolver::relaxed(const Level &L, std::size_t c)
+  {
+    const Block &b = L.b;
+    double v = L.r[c];
+    for (int e = 0; e < b.dim; e++) {
+      const int se = b.stride[e];
+      v += L.A.an[2 * e][c] * L.z[c - se] + L.A.an[2 * e + 1][c] * L.z[c + se];
+    }
+    return v / L.A.ap[c];
+  }
+
+  // the owned cells of one colour (local index parity), in place
+  void GasSolver::half_sweep(Level &L, int colour)
+  {
+    const Block &b = L.b;
+    for (int k = 0; k < b.n[2]; k++)
+      for (int j = 0; j < b.n[1]; j++) {
+        const int i0 = (j + k + colour) & 1;
+        const std::size_t row = b.idx(0, j, k);
+        for (int i = i0; i < b.n[0]; i += 2) {
+          const std::size_t c = row + i;
+          if (L.mask[c]) L.z[c] = relaxed(L, c);
+        }
       }
   }
 
@@ -844,8 +927,13 @@ namespace fvm {
       }
       return;
     }
-    smooth(L, 1, true, false);
-    apply_on(L.b, L.A, L.mask, L.z, L.t);
+    if (l == 0 && ghost_smoothing) {
+      presmooth_with_ghosts(L);
+      multiply(L.b, L.A, L.mask, L.z, L.t);    // the inner ghosts are current
+    } else {
+      smooth(L, 1, true, false);
+      apply_on(L.b, L.A, L.mask, L.z, L.t);
+    }
     Level &C = mg[l + 1];
     std::fill(C.r.begin(), C.r.end(), 0.0);
     for (std::size_t c = 0; c < L.b.size; c++)
@@ -855,7 +943,7 @@ namespace fvm {
       if (L.mask[c]) L.z[c] += C.z[C.parent[c]];
     // above the direct solve the ghosts can be corrected here too: no exchange before the
     // backward smoothing
-    const bool above_direct = direct.active && l + 2 == mg.size();
+    const bool above_direct = settings.halo_shortcuts && direct.active && l + 2 == mg.size();
     if (above_direct) correct_inner_halo_from_direct(L);
     smooth(L, 1, false, true, above_direct);
   }
@@ -1071,11 +1159,20 @@ namespace fvm {
     }
     std::fill(x.begin(), x.end(), 0.0);
     for (std::size_t c = 0; c < n; c++) kr[c] = mask[c] ? rhs[c] : 0.0;
+    // the residual kept on the ghost rings too (the caller filled the operator's and the
+    // right-hand side's halo): the finest smoothing then needs no exchange
+    ghost_smoothing = settings.multigrid && &s == &pc && !mg.empty() && !singular && halo_ready;
+    if (ghost_smoothing)
+      for (const auto &ring : ghost_ring)
+        for (std::size_t c : ring) kr[c] = rhs[c];
     const double r0n = std::sqrt(r0_squared ? *r0_squared : dot(kr, kr, mask));
     const double target = std::max(rtol * r0n, atol);
     // a non-finite residual (the caller's fields overflowed) ends the solve at once: the
     // fix's check of the fields then stops the run, instead of 5000 iterations on NaN
-    if (r0n <= target || !std::isfinite(r0n)) return 0;
+    if (r0n <= target || !std::isfinite(r0n)) {
+      ghost_smoothing = false;
+      return 0;
+    }
     const bool use_mg = settings.multigrid && &s == &pc && !mg.empty();
     if (use_mg && !operators_ready) coarse_operators();
     auto precondition = [&]() {
@@ -1100,7 +1197,14 @@ namespace fvm {
     double rz = dot(kr, kz, mask);
     int it = 0;
     for (it = 1; it <= maxit; it++) {
-      apply_on(block, s, mask, kp, kv);
+      if (ghost_smoothing) {    // A p also on the rings, from three ghost layers of p
+        double *pf = kp.data();
+        ex.fill_halo(b, &pf, 1, 3);
+        multiply(b, s, mask, kp, kv);
+        multiply_on_rings(s, kp, kv);
+      } else {
+        apply_on(block, s, mask, kp, kv);
+      }
       const double pv = dot(kp, kv, mask);
       if (!(pv > 0.0)) break;    // also NaN
       const double a = rz / pv;
@@ -1109,6 +1213,9 @@ namespace fvm {
           x[c] += a * kp[c];
           kr[c] -= a * kv[c];
         }
+      if (ghost_smoothing)
+        for (const auto &ring : ghost_ring)
+          for (std::size_t c : ring) kr[c] -= a * kv[c];
       if (std::sqrt(dot(kr, kr, mask)) <= target) break;
       precondition();
       const double rz_new = dot(kr, kz, mask);
@@ -1125,7 +1232,7 @@ namespace fvm {
       for (std::size_t c = 0; c < n; c++)
         if (mask[c]) x[c] -= mean;
     }
-    (void) b;
+    ghost_smoothing = false;
     return it;
   }
 
@@ -1186,6 +1293,18 @@ namespace fvm {
     for (std::size_t c = 0; c < b.size; c++)
       if (owned_cells[c]) sums[2] += pc.rhs[c];
     const bool use_mg = settings.multigrid && !mg.empty();
+    // the operator and right-hand side on the ghost rings, for the finest smoothing of the
+    // multigrid (GasSolver::presmooth_with_ghosts): one exchange per solve saves two per
+    // V-cycle
+    halo_ready = settings.halo_shortcuts && use_mg && has_outlet;
+    if (halo_ready) {
+      double *fields[2 + 6];
+      int count = 0;
+      fields[count++] = pc.ap.data();
+      fields[count++] = pc.rhs.data();
+      for (int q = 0; q < 2 * b.dim; q++) fields[count++] = pc.an[q].data();
+      ex.fill_halo(b, fields, count);
+    }
     if (use_mg)
       coarse_operators(sums, 5);
     else
@@ -1212,6 +1331,7 @@ namespace fvm {
     iterations +=
         pcg(pc, owned_cells, pcorr, rtol, 1e-15 * inventory_rate, settings.max_pressure_iterations,
             !has_outlet, use_mg, has_outlet ? &sums[4] : nullptr);
+    halo_ready = false;
     ex.fill_halo(b, pcorr.data());
     fill_bc(pcorr, Kind::pcorr, -1);
     for (int d = 0; d < b.dim; d++) {

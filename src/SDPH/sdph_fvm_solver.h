@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace sdph {
@@ -53,6 +54,11 @@ namespace fvm {
     bool second_order = true;     // TVD deferred correction (false: pure upwind)
     bool multigrid = true;        // aggregation multigrid V-cycle as the CG preconditioner
     bool direct_coarse = true;    // its coarsest level solved directly (else by sweeps)
+    // the multigrid's ghosts computed where their owners' values are known, instead of
+    // exchanged (the V-cycle's finest pre-smoothing and the level above the direct solve):
+    // the same results bit for bit with fewer exchanges; false, the plain exchanges (for the
+    // test that shows it, tests/mpi/test_fvm_solver_ranks.cpp)
+    bool halo_shortcuts = true;
     // full gas stress of T1-5 (transpose and -(2/3) div v terms, deferred); false: only the
     // Laplacian part div(alpha mu grad v)
     bool full_stress = true;
@@ -314,6 +320,20 @@ namespace fvm {
     void smooth(Level &L, int sweeps, bool zero_start, bool backward, bool halo_current = false);
     void vcycle(std::size_t l);
     void correct_inner_halo_from_direct(Level &L);
+    // The finest level's pre-smoothing and the CG's residual also on the two ghost rings that
+    // other ranks own (no exchange in the pre-smoothing, GasSolver::presmooth_with_ghosts):
+    // their cells (ring 0: next to the owned block, ring 1: beyond), their owners' colour,
+    // whether pc's halo is filled for this solve, and whether the solve uses them.
+    std::array<std::vector<std::size_t>, 2> ghost_ring;
+    std::vector<char> ghost_colour;
+    std::vector<std::pair<std::size_t, double>> ghost_values;
+    bool halo_ready = false, ghost_smoothing = false;
+    void setup_ghost_rings();
+    void presmooth_with_ghosts(Level &L);
+    static double relaxed(const Level &L, std::size_t c);
+    static void half_sweep(Level &L, int colour);
+    void multiply_on_rings(const Stencil &s, const std::vector<double> &x,
+                           std::vector<double> &y) const;
     void apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
                   std::vector<double> &x, std::vector<double> &y);
   };
