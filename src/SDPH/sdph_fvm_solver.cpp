@@ -810,9 +810,20 @@ namespace fvm {
       for (int j = 0; j < cb.n[1]; j++)
         for (int i = 0; i < cb.n[0]; i++)
           direct.rhs[direct.global_index(i, j, k)] = L.r[cb.idx(i, j, k)];
-    ex.sum(direct.rhs.data(), static_cast<int>(direct.rhs.size()));
-    band_cholesky_solve(direct.factor, static_cast<int>(direct.rhs.size()), direct.band,
-                        direct.rhs);
+    const int total = static_cast<int>(direct.rhs.size());
+    if (coarse_check.on) {    // the CG's convergence test in the same reduction
+      direct.rhs.push_back(coarse_check.local);
+      ex.sum(direct.rhs.data(), total + 1);
+      const double rr = direct.rhs.back();
+      direct.rhs.pop_back();
+      if (std::sqrt(rr) <= coarse_check.target) {
+        coarse_check.converged = true;
+        return;
+      }
+    } else {
+      ex.sum(direct.rhs.data(), total);
+    }
+    band_cholesky_solve(direct.factor, total, direct.band, direct.rhs);
     for (int k = 0; k < cb.n[2]; k++)
       for (int j = 0; j < cb.n[1]; j++)
         for (int i = 0; i < cb.n[0]; i++)
@@ -939,6 +950,7 @@ namespace fvm {
     for (std::size_t c = 0; c < L.b.size; c++)
       if (L.mask[c]) C.r[C.parent[c]] += L.r[c] - L.t[c];
     vcycle(l + 1);
+    if (coarse_check.converged) return;    // the CG stops: the rest of the cycle is not needed
     for (std::size_t c = 0; c < L.b.size; c++)
       if (L.mask[c]) L.z[c] += C.z[C.parent[c]];
     // above the direct solve the ghosts can be corrected here too: no exchange before the
@@ -1216,8 +1228,18 @@ namespace fvm {
       if (ghost_smoothing)
         for (const auto &ring : ghost_ring)
           for (std::size_t c : ring) kr[c] -= a * kv[c];
-      if (std::sqrt(dot(kr, kr, mask)) <= target) break;
-      precondition();
+      if (use_mg && direct.active) {
+        // the test of |r| rides on the direct coarse solve's reduction (one fewer per
+        // iteration); in the last iteration the V-cycle stops after that reduction
+        coarse_check = CoarseCheck{true, false, local_dot(kr, kr, mask), target};
+        precondition();
+        const bool converged = coarse_check.converged;
+        coarse_check = CoarseCheck();
+        if (converged) break;
+      } else {
+        if (std::sqrt(dot(kr, kr, mask)) <= target) break;
+        precondition();
+      }
       const double rz_new = dot(kr, kz, mask);
       const double beta = rz_new / rz;
       rz = rz_new;

@@ -307,6 +307,12 @@ namespace fvm {
              static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(offset[2] + k));
       }
     } direct;
+    // The CG's convergence test |r| <= target summed with the direct coarse solve's
+    // right-hand side (local: this rank's part of r.r); converged: the V-cycle stopped there.
+    struct CoarseCheck {
+      bool on = false, converged = false;
+      double local = 0.0, target = 0.0;
+    } coarse_check;
     void setup_direct_coarse();
     // sums the coarsest level's rows (assembled by coarse_operators) over the ranks, with the
     // caller's `count` further values appended to the same reduction, and factors them
