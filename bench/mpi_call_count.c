@@ -9,7 +9,12 @@
    With MPI_CALL_COUNT_STACKS=1 each call is also counted by its call stack (the return
    addresses inside the main executable, as offsets from its load address, up to kDepth
    frames): bench/mpi_call_count.py resolves them with addr2line and splits the counts by
-   solver phase.
+   solver phase.  With MPI_CALL_COUNT_TRACE=1 (stacks implied) every synchronising call (the
+   collectives and the completions: Wait*, Recv, Sendrecv) is also written in order, with its
+   stack and its wall time, to PREFIX.<rank>.trace: the two ranks make the same calls in the
+   same order, so per call the shorter of the two ranks' times is the cost of the
+   synchronisation itself (latency, transfer) and the rest of the longer one is waiting for
+   the other rank (load imbalance, or a rank descheduled on a shared machine).
 
    Built by bench/mpi_call_count.sh:  mpicc -shared -fPIC -O2 -o libmpi_call_count.so
    bench/mpi_call_count.c -ldl                                                              */
@@ -45,7 +50,13 @@ struct Stack {
   uintptr_t frame[kDepth];
 };
 static struct Stack *stacks;    /* open addressing, kSlots entries */
-static int stacks_on = -1, stacks_full;
+static int stacks_on = -1, stacks_full, trace_on;
+struct Event {
+  int slot;    /* the stack's slot, -1 if dropped */
+  float seconds;
+};
+static struct Event *trace;
+static size_t trace_n, trace_cap;
 static uintptr_t exe_lo, exe_hi, exe_base;
 
 static int find_exe(struct dl_phdr_info *info, size_t size, void *data)
@@ -66,18 +77,20 @@ static int find_exe(struct dl_phdr_info *info, size_t size, void *data)
   return 1;
 }
 
-static void record_stack(int call, double dt)
+static int record_stack(int call, double dt)
 {
   if (stacks_on < 0) {
     const char *env = getenv("MPI_CALL_COUNT_STACKS");
-    stacks_on = env && env[0] == '1';
+    const char *tr = getenv("MPI_CALL_COUNT_TRACE");
+    trace_on = tr && tr[0] == '1';
+    stacks_on = (env && env[0] == '1') || trace_on;
     if (stacks_on) {
       stacks = calloc(kSlots, sizeof(struct Stack));
       dl_iterate_phdr(find_exe, NULL);
       if (!stacks) stacks_on = 0;
     }
   }
-  if (!stacks_on) return;
+  if (!stacks_on) return -1;
   void *raw[kDepth + 2];
   const int n = backtrace(raw, kDepth + 2);
   struct Stack key;
@@ -95,16 +108,23 @@ static void record_stack(int call, double dt)
       *s = key;
       s->count = 1;
       s->seconds = dt;
-      return;
+      return (int) ((h + probe) & (kSlots - 1));
     }
     if (s->call == call && s->depth == key.depth &&
         memcmp(s->frame, key.frame, sizeof(uintptr_t) * key.depth) == 0) {
       s->count++;
       s->seconds += dt;
-      return;
+      return (int) ((h + probe) & (kSlots - 1));
     }
   }
   stacks_full++;
+  return -1;
+}
+
+static int synchronises(int call)
+{
+  return call != kSend && call != kRsend && call != kIsend && call != kIrsend &&
+      call != kIrecv && call != kTest && call != kIprobe;
 }
 
 static void count(int call, long long n, double t0)
@@ -113,7 +133,20 @@ static void count(int call, long long n, double t0)
   calls[call]++;
   elements[call] += n;
   seconds[call] += dt;
-  record_stack(call, dt);
+  const int slot = record_stack(call, dt);
+  if (!trace_on || !synchronises(call)) return;
+  if (trace_n == trace_cap) {
+    const size_t cap = trace_cap ? 2 * trace_cap : 1 << 16;
+    struct Event *grown = realloc(trace, cap * sizeof(struct Event));
+    if (!grown) {
+      trace_on = 0;
+      return;
+    }
+    trace = grown;
+    trace_cap = cap;
+  }
+  trace[trace_n].slot = slot;
+  trace[trace_n++].seconds = (float) dt;
 }
 
 /* --- the wrappers --------------------------------------------------------------------- */
@@ -324,7 +357,7 @@ int MPI_Finalize(void)
     return PMPI_Finalize();
   }
   fprintf(out, "# mpi_call_count rank %d: total <call> <calls> <elements> <seconds>; stack "
-               "<call> <calls> <seconds> <frame offsets in the executable, innermost first>\n",
+               "<call> <calls> <seconds> <slot> <frame offsets in the executable, innermost first>\n",
           rank);
   for (int k = 0; k < kNumCalls; k++)
     if (calls[k])
@@ -333,12 +366,22 @@ int MPI_Finalize(void)
     for (unsigned i = 0; i < kSlots; i++) {
       const struct Stack *s = &stacks[i];
       if (!s->count) continue;
-      fprintf(out, "stack %s %lld %.6f", kNames[s->call], s->count, s->seconds);
+      fprintf(out, "stack %s %lld %.6f %u", kNames[s->call], s->count, s->seconds, i);
       for (int f = 0; f < s->depth; f++) fprintf(out, " %lx", (unsigned long) s->frame[f]);
       fputc('\n', out);
     }
     if (stacks_full) fprintf(out, "stacks_dropped %d\n", stacks_full);
   }
   fclose(out);
+  if (trace_on) {
+    snprintf(path, sizeof path, "%s.%d.trace", prefix && prefix[0] ? prefix : "mpi_call_count",
+             rank);
+    FILE *tf = fopen(path, "w");
+    if (tf) {
+      for (size_t i = 0; i < trace_n; i++)
+        fprintf(tf, "%d %.3e\n", trace[i].slot, (double) trace[i].seconds);
+      fclose(tf);
+    }
+  }
   return PMPI_Finalize();
 }

@@ -47,7 +47,7 @@ PHASES = [
 
 
 def read_counts(path):
-    totals, stacks, seconds = {}, collections.Counter(), collections.Counter()
+    totals, stacks, seconds, slots = {}, collections.Counter(), collections.Counter(), {}
     with open(path) as f:
         for line in f:
             w = line.split()
@@ -56,11 +56,19 @@ def read_counts(path):
             if w[0] == "total":
                 totals[w[1]] = int(w[2])
             elif w[0] == "stack":
-                stacks[(w[1], tuple(w[4:]))] += int(w[2])
-                seconds[(w[1], tuple(w[4:]))] += float(w[3])
+                key = (w[1], tuple(w[5:]))
+                stacks[key] += int(w[2])
+                seconds[key] += float(w[3])
+                slots[int(w[4])] = key
             elif w[0] == "stacks_dropped":
                 sys.exit(f"mpi_call_count: {path}: {w[1]} stacks dropped (raise kSlots)")
-    return totals, stacks, seconds
+    return totals, stacks, seconds, slots
+
+
+def read_trace(path):
+    """the synchronising calls in order: (stack slot, seconds)"""
+    with open(path) as f:
+        return [(int(a), float(b)) for a, b in (line.split() for line in f)]
 
 
 def steps_run(log):
@@ -112,7 +120,7 @@ def main():
     counts = [[read_counts(f"{run}/count.{r}") for r in range(np)] for run in (run0, run1)]
     offsets = set()
     for per_run in counts:
-        for _, stacks, _ in per_run:
+        for _, stacks, _, _ in per_run:
             for _, frames in stacks:
                 offsets.update(frames)
     names = symbolize(lmp, offsets)
@@ -153,6 +161,60 @@ def main():
             wait = sum(v for k, v in c.items() if k in WAITS) / gas_steps
             print(f"{label:34s}" + "".join(f"{c[k] / gas_steps:10.2f}" for k in calls) +
                   f"{red:9.2f}{wait:8.2f}{red + wait:8.2f}{w:10.3f}")
+
+
+    trace_split(run0, run1, np, counts, names, gas_steps)
+
+
+def trace_split(run0, run1, np, counts, names, gas_steps):
+    """Latency against imbalance from the traces (MPI_CALL_COUNT_TRACE=1): per synchronising
+    call of the gas steps between the runs, the shorter of the ranks' times is the call's own
+    cost, the rest of each rank's time is its wait for the other."""
+    try:
+        first = [read_trace(f"{run0}/count.{r}.trace") for r in range(np)]
+        trace = [read_trace(f"{run1}/count.{r}.trace") for r in range(np)]
+    except FileNotFoundError:
+        return
+    n0, n1 = len(first[0]), len(trace[0])
+    if any(len(t) != n0 for t in first) or any(len(t) != n1 for t in trace):
+        print("mpi_call_count: the ranks' traces differ in length: no latency/imbalance split")
+        return
+    slots = [counts[1][r][3] for r in range(np)]
+    own = collections.Counter()
+    extra = [collections.Counter() for _ in range(np)]
+    syncs = collections.Counter()
+    for k in range(n0, n1):
+        keys = [slots[r].get(trace[r][k][0]) for r in range(np)]
+        if any(key is None for key in keys):
+            print(f"mpi_call_count: call {k} has no stack: no latency/imbalance split")
+            return
+        # LAMMPS's borders may order a Sendrecv and a Wait differently on the two sides of
+        # an exchange: the same phase is enough
+        phases = {phase_of(key[1], names) for key in keys}
+        if len(phases) > 1:
+            print(f"mpi_call_count: call {k} differs between the ranks ({sorted(phases)}): no "
+                  "latency/imbalance split")
+            return
+        phase = phases.pop()
+        times = [trace[r][k][1] for r in range(np)]
+        low = min(times)
+        own[phase] += low
+        syncs[phase] += 1
+        for r in range(np):
+            extra[r][phase] += times[r] - low
+    print("mpi_call_count: time in the synchronisations per gas step (us; a timing: indicative "
+          "only on a shared machine): the shorter of the ranks' times per call (latency, transfer) "
+          "and each rank's wait beyond it (for the other rank)")
+    print(f"{'phase':34s}{'syncs':>8s}{'own':>10s}" +
+          "".join(f"{'wait r' + str(r):>10s}" for r in range(np)))
+    rows = sorted(syncs, key=lambda p: (p.startswith("LAMMPS") or p == "other", p))
+    for label, sel in [(p, [p]) for p in rows] + [
+            ("all fix fvm/gas", [p for p in rows if p.startswith(("gas:", "fix fvm/gas"))]),
+            ("all", rows)]:
+        print(f"{label:34s}{sum(syncs[p] for p in sel) / gas_steps:8.2f}"
+              f"{1e6 * sum(own[p] for p in sel) / gas_steps:10.1f}" +
+              "".join(f"{1e6 * sum(extra[r][p] for p in sel) / gas_steps:10.1f}"
+                      for r in range(np)))
 
 
 if __name__ == "__main__":

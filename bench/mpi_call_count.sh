@@ -12,7 +12,9 @@
 # Environment: LMP (default the tree's build/lmp), NP (ranks, default 2), VARS (default the
 # bench's fast mode "-var dtadapt 0.7 -var gasevery 2 -var thermo 80"), T0 / T1 (default
 # 0.02 / 0.04 s after the jump: about 190 steps, 95 gas steps), OUT (folder of the runs,
-# default a new ${TMPDIR:-/tmp}/sdph_mpi_count.XXXX).
+# default a new ${TMPDIR:-/tmp}/sdph_mpi_count.XXXX), TRACE=1 (also trace every synchronising
+# call and split its time into its own cost and each rank's wait for the other: a timing,
+# only meaningful with nothing else running).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 LMP=${LMP:-$here/build/lmp}
@@ -38,7 +40,7 @@ for t in "$T0" "$T1"; do
   cp "$here/examples/bubble-orifice/bed.in" "$dir/"
   # shellcheck disable=SC2086
   (cd "$dir" && "${mpi[@]}" -x LD_PRELOAD="$lib" -x MPI_CALL_COUNT_OUT="$dir/count" \
-     -x MPI_CALL_COUNT_STACKS=1 "$LMP" -in bed.in -var pot "$here/potentials" -var res 1 \
+     -x MPI_CALL_COUNT_STACKS=1 -x MPI_CALL_COUNT_TRACE="${TRACE:-0}" "$LMP" -in bed.in -var pot "$here/potentials" -var res 1 \
      -var balance 0 $VARS -var tend "$t" -log log.lammps -screen none) || {
     echo "mpi_call_count: the run to $t s failed ($dir/log.lammps):" >&2
     tail -5 "$dir/log.lammps" >&2
