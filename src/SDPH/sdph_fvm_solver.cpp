@@ -290,6 +290,22 @@ namespace fvm {
     }
   }
 
+  // Within a gas step only p and u change (the fractions and densities are the step's):
+  // their ghosts, and with_dcoef the SIMPLEC coefficients' for the pressure correction, in
+  // one exchange.
+  void GasSolver::update_flow_ghosts(bool with_dcoef)
+  {
+    double *fields[1 + 2 * 3];
+    int count = 0;
+    fields[count++] = p.data();
+    for (int d = 0; d < block.dim; d++) fields[count++] = u[d].data();
+    if (with_dcoef)
+      for (int d = 0; d < block.dim; d++) fields[count++] = dcoef[d].data();
+    ex.fill_halo(block, fields, count);
+    fill_bc(p, Kind::pressure, -1);
+    for (int d = 0; d < block.dim; d++) fill_bc(u[d], Kind::velocity, d);
+  }
+
   double GasSolver::local_gas_mass() const
   {
     return local_gas_mass(alpha, rho);
@@ -618,6 +634,76 @@ namespace fvm {
       mg.push_back(C);
     }
     setup_direct_coarse();
+    setup_ghost_rings();
+  }
+
+  // The cells of the two ghost rings around the owned block that other ranks (or the
+  // periodic image) own, and the colour their owner gives them (the red-black colouring is
+  // by local index parity, so a neighbour's colouring may be shifted against this rank's):
+  // one exchange per hierarchy.
+  void GasSolver::setup_ghost_rings()
+  {
+    const Block &b = block;
+    std::vector<double> parity(b.size, 0.0);
+    for_each_owned_cell(b, [&](std::size_t q, const int *ijk) {
+      parity[q] = (ijk[0] + ijk[1] + ijk[2]) & 1;
+    });
+    ex.fill_halo(b, parity.data());
+    ghost_colour.assign(b.size, 0);
+    for (auto &r : ghost_ring) r.clear();
+    for (int k = -b.g[2]; k < b.n[2] + b.g[2]; k++)
+      for (int j = -b.g[1]; j < b.n[1] + b.g[1]; j++)
+        for (int i = -b.g[0]; i < b.n[0] + b.g[0]; i++) {
+          const int ijk[3] = {i, j, k};
+          int dist = 0;
+          bool real = true;    // a cell of the grid (not beyond a non-periodic edge)
+          for (int d = 0; d < b.dim; d++) {
+            const int out = ijk[d] < 0 ? -ijk[d] : (ijk[d] >= b.n[d] ? ijk[d] - b.n[d] + 1 : 0);
+            dist = std::max(dist, out);
+            const int gl = b.lo[d] + ijk[d];
+            if (!b.periodic[d] && (gl < 0 || gl >= b.nglobal[d])) real = false;
+          }
+          if (!real || dist < 1 || dist > 2) continue;
+          const std::size_t c = b.idx(i, j, k);
+          ghost_colour[c] = parity[c] != 0.0 ? 1 : 0;
+          ghost_ring[dist - 1].push_back(c);
+        }
+  }
+
+  // The finest level's forward smoothing (from zero) with both half sweeps also done on the
+  // ghost rings, as their owners do them (each needs the residual and the operator there:
+  // ghost_smoothing): the ghosts then hold what the exchanges before the black half sweep
+  // and before the residual would bring, bit for bit, and neither is needed.  The ghosts of
+  // a colour are computed from the state before its half sweep (as their owner computes
+  // them, from the state it received), then the owned cells, then the ghosts are stored.
+  void GasSolver::presmooth_with_ghosts(Level &L)
+  {
+    std::fill(L.z.begin(), L.z.end(), 0.0);
+    for (int colour = 0; colour < 2; colour++) {
+      ghost_values.clear();
+      // red: both rings (the black half of ring 1 reads ring 2); black: ring 1
+      for (int ring = 0; ring < (colour == 0 ? 2 : 1); ring++)
+        for (std::size_t c : ghost_ring[ring])
+          if (ghost_colour[c] == colour) ghost_values.emplace_back(c, relaxed(L, c));
+      half_sweep(L, colour);
+      for (const auto &[c, v] : ghost_values) L.z[c] = v;
+    }
+  }
+
+  // y = A x on the ghost rings (x current on three ghost layers, A on the rings)
+  void GasSolver::multiply_on_rings(const Stencil &s, const std::vector<double> &x,
+                                    std::vector<double> &y) const
+  {
+    const Block &b = block;
+    for (const auto &ring : ghost_ring)
+      for (std::size_t c : ring) {
+        double v = s.ap[c] * x[c];
+        for (int e = 0; e < b.dim; e++) {
+          const int se = b.stride[e];
+          v -= s.an[2 * e][c] * x[c - se] + s.an[2 * e + 1][c] * x[c + se];
+        }
+        y[c] = v;
+      }
   }
 
   void GasSolver::setup_direct_coarse()
@@ -673,8 +759,9 @@ namespace fvm {
 
   // Every rank adds its rows of the coarsest operator into the lower band of the whole
   // level's matrix; one global sum (each entry has one contributor, so the sum is exact and
-  // the same on all ranks); then the factorisation.
-  void GasSolver::factor_direct_coarse()
+  // the same on all ranks), which also carries the caller's `count` values `extra`; then the
+  // factorisation.
+  void GasSolver::factor_direct_coarse(double *extra, int count)
   {
     const Level &C = mg.back();
     const Block &cb = C.b;
@@ -706,7 +793,12 @@ namespace fvm {
                 a[0] -= coupling;
             }
         }
+    const std::size_t rows = direct.factor.size();
+    direct.factor.insert(direct.factor.end(), extra, extra + count);
     ex.sum(direct.factor.data(), static_cast<int>(direct.factor.size()));
+    std::copy(direct.factor.begin() + static_cast<std::ptrdiff_t>(rows), direct.factor.end(),
+              extra);
+    direct.factor.resize(rows);
     band_cholesky(direct.factor, total, direct.band);
   }
 
@@ -718,9 +810,20 @@ namespace fvm {
       for (int j = 0; j < cb.n[1]; j++)
         for (int i = 0; i < cb.n[0]; i++)
           direct.rhs[direct.global_index(i, j, k)] = L.r[cb.idx(i, j, k)];
-    ex.sum(direct.rhs.data(), static_cast<int>(direct.rhs.size()));
-    band_cholesky_solve(direct.factor, static_cast<int>(direct.rhs.size()), direct.band,
-                        direct.rhs);
+    const int total = static_cast<int>(direct.rhs.size());
+    if (coarse_check.on) {    // the CG's convergence test in the same reduction
+      direct.rhs.push_back(coarse_check.local);
+      ex.sum(direct.rhs.data(), total + 1);
+      const double rr = direct.rhs.back();
+      direct.rhs.pop_back();
+      if (std::sqrt(rr) <= coarse_check.target) {
+        coarse_check.converged = true;
+        return;
+      }
+    } else {
+      ex.sum(direct.rhs.data(), total);
+    }
+    band_cholesky_solve(direct.factor, total, direct.band, direct.rhs);
     for (int k = 0; k < cb.n[2]; k++)
       for (int j = 0; j < cb.n[1]; j++)
         for (int i = 0; i < cb.n[0]; i++)
@@ -730,7 +833,7 @@ namespace fvm {
   // Galerkin coarse operators P^T A P with piecewise-constant P on box aggregates: the coarse
   // diagonal is the sum of the fine diagonals minus the couplings inside the aggregate, the
   // coarse neighbour coefficient the sum of the fine couplings across the aggregate face.
-  void GasSolver::coarse_operators()
+  void GasSolver::coarse_operators(double *extra, int count)
   {
     mg[0].A = pc;
     for (std::size_t l = 1; l < mg.size(); l++) {
@@ -769,36 +872,53 @@ namespace fvm {
         for (auto &a : C.A.an) a[c] *= 0.5;
       }
     }
-    if (direct.active) factor_direct_coarse();
+    if (direct.active)
+      factor_direct_coarse(extra, count);
+    else if (count > 0)
+      ex.sum(extra, count);
   }
 
   // Red-black Gauss-Seidel half sweeps (colour by local index parity; each half sweep sees
   // the other colour's newest values, also across ranks through the halo).  A forward sweep
   // (red, black) before the coarse correction and a backward one (black, red) after it keep
   // the V-cycle symmetric, as CG needs.
-  void GasSolver::smooth(Level &L, int sweeps, bool zero_start, bool backward)
+  void GasSolver::smooth(Level &L, int sweeps, bool zero_start, bool backward, bool halo_current)
   {
     const Block &b = L.b;
     if (zero_start) std::fill(L.z.begin(), L.z.end(), 0.0);
     for (int it = 0; it < sweeps; it++)
       for (int half = 0; half < 2; half++) {
         const int colour = backward ? 1 - half : half;
-        if (!(zero_start && it == 0 && half == 0)) ex.fill_inner_halo(b, L.z.data());
-        for (int k = 0; k < b.n[2]; k++)
-          for (int j = 0; j < b.n[1]; j++) {
-            const int i0 = (j + k + colour) & 1;
-            const std::size_t row = b.idx(0, j, k);
-            for (int i = i0; i < b.n[0]; i += 2) {
-              const std::size_t c = row + i;
-              if (!L.mask[c]) continue;
-              double v = L.r[c];
-              for (int e = 0; e < b.dim; e++) {
-                const int se = b.stride[e];
-                v += L.A.an[2 * e][c] * L.z[c - se] + L.A.an[2 * e + 1][c] * L.z[c + se];
-              }
-              L.z[c] = v / L.A.ap[c];
-            }
-          }
+        if (!((zero_start || halo_current) && it == 0 && half == 0))
+          ex.fill_inner_halo(b, L.z.data());
+        half_sweep(L, colour);
+      }
+  }
+
+  // the Gauss-Seidel value of cell c from its neighbours' current values
+  double GasSolver::relaxed(const Level &L, std::size_t c)
+  {
+    const Block &b = L.b;
+    double v = L.r[c];
+    for (int e = 0; e < b.dim; e++) {
+      const int se = b.stride[e];
+      v += L.A.an[2 * e][c] * L.z[c - se] + L.A.an[2 * e + 1][c] * L.z[c + se];
+    }
+    return v / L.A.ap[c];
+  }
+
+  // the owned cells of one colour (local index parity), in place
+  void GasSolver::half_sweep(Level &L, int colour)
+  {
+    const Block &b = L.b;
+    for (int k = 0; k < b.n[2]; k++)
+      for (int j = 0; j < b.n[1]; j++) {
+        const int i0 = (j + k + colour) & 1;
+        const std::size_t row = b.idx(0, j, k);
+        for (int i = i0; i < b.n[0]; i += 2) {
+          const std::size_t c = row + i;
+          if (L.mask[c]) L.z[c] = relaxed(L, c);
+        }
       }
   }
 
@@ -818,16 +938,60 @@ namespace fvm {
       }
       return;
     }
-    smooth(L, 1, true, false);
-    apply_on(L.b, L.A, L.mask, L.z, L.t);
+    if (l == 0 && ghost_smoothing) {
+      presmooth_with_ghosts(L);
+      multiply(L.b, L.A, L.mask, L.z, L.t);    // the inner ghosts are current
+    } else {
+      smooth(L, 1, true, false);
+      apply_on(L.b, L.A, L.mask, L.z, L.t);
+    }
     Level &C = mg[l + 1];
     std::fill(C.r.begin(), C.r.end(), 0.0);
     for (std::size_t c = 0; c < L.b.size; c++)
       if (L.mask[c]) C.r[C.parent[c]] += L.r[c] - L.t[c];
     vcycle(l + 1);
+    if (coarse_check.converged) return;    // the CG stops: the rest of the cycle is not needed
     for (std::size_t c = 0; c < L.b.size; c++)
       if (L.mask[c]) L.z[c] += C.z[C.parent[c]];
-    smooth(L, 1, false, true);
+    // above the direct solve the ghosts can be corrected here too: no exchange before the
+    // backward smoothing
+    const bool above_direct = settings.halo_shortcuts && direct.active && l + 2 == mg.size();
+    if (above_direct) correct_inner_halo_from_direct(L);
+    smooth(L, 1, false, true, above_direct);
+  }
+
+  // The coarse correction of the level just above the direct coarse solve, on the inner
+  // ghost layer (the one fill_inner_halo refreshes: towards a neighbour rank or a periodic
+  // image) from the whole level's coarse solution that every rank holds (direct.rhs): the
+  // neighbour adds the same value to the same (exchanged) cell, so the ghost ends up as the
+  // exchange would make it, bit for bit, and the backward smoothing needs no exchange
+  // first.  Needs the ghosts current before (apply_on filled them after the pre-smoothing).
+  void GasSolver::correct_inner_halo_from_direct(Level &L)
+  {
+    const Level &C = mg.back();
+    const Block &b = L.b;
+    for (int d = 0; d < b.dim; d++)
+      for (int side = 0; side < 2; side++) {
+        if (!b.periodic[d] && (side == 0 ? b.at_low(d) : b.at_high(d))) continue;
+        int lo[3] = {0, 0, 0}, hi[3] = {b.n[0], b.n[1], b.n[2]};
+        lo[d] = side == 0 ? -1 : b.n[d];
+        hi[d] = lo[d] + 1;
+        // the neighbour's last (low side) or first (high side) coarse cell along d
+        int gd = side == 0 ? direct.offset[d] - 1 : direct.offset[d] + C.b.n[d];
+        if (b.periodic[d]) gd = (gd + direct.n[d]) % direct.n[d];
+        for (int k = lo[2]; k < hi[2]; k++)
+          for (int j = lo[1]; j < hi[1]; j++)
+            for (int i = lo[0]; i < hi[0]; i++) {
+              const int ijk[3] = {i, j, k};
+              std::size_t g[3];
+              for (int e = 0; e < 3; e++)
+                g[e] = static_cast<std::size_t>(e == d ? gd
+                                                       : direct.offset[e] + C.aggregate(e, ijk[e]));
+              const std::size_t row =
+                  g[0] + static_cast<std::size_t>(direct.n[0]) * (g[1] + direct.n[1] * g[2]);
+              L.z[b.idx(i, j, k)] += direct.rhs[row];
+            }
+      }
   }
 
   double GasSolver::local_dot(const std::vector<double> &a, const std::vector<double> &b,
@@ -850,8 +1014,26 @@ namespace fvm {
   // message and one reduction serve all of them, and the reductions of each iteration are
   // grouped into three (r0.v; s.s, t.s, t.t; r.r, r0.r), since the gas step is bound by
   // their latency.  Each system stops on its own criterion; the iterates are those of
-  // separate solves.  Returns the largest iteration count.
-  int GasSolver::solve_momentum(double rtol, int maxit)
+  // separate solves.  The initial residuals r = rhs - A u and this rank's parts of their
+  // squared norms (rr[d]) come first, from momentum_start, whose caller sums them with its
+  // own reduction: u's ghosts are current (the last update_ghosts or update_flow_ghosts), so
+  // neither needs an exchange or a reduction of its own.  Returns the largest iteration count.
+  void GasSolver::momentum_start(double *rr)
+  {
+    const Block &b = block;
+    for (int d = 0; d < b.dim; d++) {
+      multiply(b, mom[d], solved[d], u[d], mw.y[d]);
+      const std::vector<char> &mask = solved[d];
+      for (std::size_t c = 0; c < b.size; c++) {
+        mw.r[d][c] = mask[c] ? mom[d].rhs[c] - mw.y[d][c] : 0.0;
+        mw.r0[d][c] = mw.r[d][c];
+        mw.p[d][c] = mw.v[d][c] = 0.0;
+      }
+      rr[d] = local_dot(mw.r[d], mw.r[d], solved[d]);
+    }
+  }
+
+  int GasSolver::solve_momentum(double rtol, int maxit, const double *rr)
   {
     const Block &b = block;
     const std::size_t n = b.size;
@@ -864,25 +1046,13 @@ namespace fvm {
         if (which[d]) halo[count++] = (mw.*field)[d].data();
       ex.fill_halo(b, halo, count, 1);    // the five-point operator reads one layer
     };
-    bool active[3] = {false, false, false}, all[3] = {true, true, true};
+    bool active[3] = {false, false, false};
     double r0n[3] = {0, 0, 0}, rho_old[3] = {1, 1, 1}, rho_new[3] = {0, 0, 0};
     double alpha[3] = {1, 1, 1}, omega[3] = {1, 1, 1}, red[9];
-    for (int d = 0; d < dim; d++) mw.x[d].swap(u[d]);    // solve in place, u exchanged below
-    exchange_all(&MomentumWork::x, all);
+    for (int d = 0; d < dim; d++) mw.x[d].swap(u[d]);    // solve in place
     for (int d = 0; d < dim; d++) {
-      multiply(b, mom[d], solved[d], mw.x[d], mw.y[d]);
-      const std::vector<char> &mask = solved[d];
-      for (std::size_t c = 0; c < n; c++) {
-        mw.r[d][c] = mask[c] ? mom[d].rhs[c] - mw.y[d][c] : 0.0;
-        mw.r0[d][c] = mw.r[d][c];
-        mw.p[d][c] = mw.v[d][c] = 0.0;
-      }
-      red[d] = local_dot(mw.r[d], mw.r[d], solved[d]);
-    }
-    ex.sum(red, dim);
-    for (int d = 0; d < dim; d++) {
-      r0n[d] = std::sqrt(red[d]);
-      rho_new[d] = red[d];    // r0 = r
+      r0n[d] = std::sqrt(rr[d]);
+      rho_new[d] = rr[d];    // r0 = r
       active[d] = r0n[d] > 0.0;
     }
     int it = 0, worst = 0;
@@ -980,7 +1150,8 @@ namespace fvm {
   // closed or fully periodic domain makes it singular: the right-hand side is projected onto
   // the range and the mean of the solution removed.
   int GasSolver::pcg(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x,
-                     double rtol, double atol, int maxit, bool singular)
+                     double rtol, double atol, int maxit, bool singular, bool operators_ready,
+                     const double *r0_squared)
   {
     const std::size_t n = block.size;
     const Block &b = block;
@@ -1000,13 +1171,22 @@ namespace fvm {
     }
     std::fill(x.begin(), x.end(), 0.0);
     for (std::size_t c = 0; c < n; c++) kr[c] = mask[c] ? rhs[c] : 0.0;
-    const double r0n = std::sqrt(dot(kr, kr, mask));
+    // the residual kept on the ghost rings too (the caller filled the operator's and the
+    // right-hand side's halo): the finest smoothing then needs no exchange
+    ghost_smoothing = settings.multigrid && &s == &pc && !mg.empty() && !singular && halo_ready;
+    if (ghost_smoothing)
+      for (const auto &ring : ghost_ring)
+        for (std::size_t c : ring) kr[c] = rhs[c];
+    const double r0n = std::sqrt(r0_squared ? *r0_squared : dot(kr, kr, mask));
     const double target = std::max(rtol * r0n, atol);
     // a non-finite residual (the caller's fields overflowed) ends the solve at once: the
     // fix's check of the fields then stops the run, instead of 5000 iterations on NaN
-    if (r0n <= target || !std::isfinite(r0n)) return 0;
+    if (r0n <= target || !std::isfinite(r0n)) {
+      ghost_smoothing = false;
+      return 0;
+    }
     const bool use_mg = settings.multigrid && &s == &pc && !mg.empty();
-    if (use_mg) coarse_operators();
+    if (use_mg && !operators_ready) coarse_operators();
     auto precondition = [&]() {
       if (use_mg) {
         mg[0].r = kr;
@@ -1029,7 +1209,14 @@ namespace fvm {
     double rz = dot(kr, kz, mask);
     int it = 0;
     for (it = 1; it <= maxit; it++) {
-      apply_on(block, s, mask, kp, kv);
+      if (ghost_smoothing) {    // A p also on the rings, from three ghost layers of p
+        double *pf = kp.data();
+        ex.fill_halo(b, &pf, 1, 3);
+        multiply(b, s, mask, kp, kv);
+        multiply_on_rings(s, kp, kv);
+      } else {
+        apply_on(block, s, mask, kp, kv);
+      }
       const double pv = dot(kp, kv, mask);
       if (!(pv > 0.0)) break;    // also NaN
       const double a = rz / pv;
@@ -1038,8 +1225,21 @@ namespace fvm {
           x[c] += a * kp[c];
           kr[c] -= a * kv[c];
         }
-      if (std::sqrt(dot(kr, kr, mask)) <= target) break;
-      precondition();
+      if (ghost_smoothing)
+        for (const auto &ring : ghost_ring)
+          for (std::size_t c : ring) kr[c] -= a * kv[c];
+      if (use_mg && direct.active) {
+        // the test of |r| rides on the direct coarse solve's reduction (one fewer per
+        // iteration); in the last iteration the V-cycle stops after that reduction
+        coarse_check = CoarseCheck{true, false, local_dot(kr, kr, mask), target};
+        precondition();
+        const bool converged = coarse_check.converged;
+        coarse_check = CoarseCheck();
+        if (converged) break;
+      } else {
+        if (std::sqrt(dot(kr, kr, mask)) <= target) break;
+        precondition();
+      }
       const double rz_new = dot(kr, kz, mask);
       const double beta = rz_new / rz;
       rz = rz_new;
@@ -1054,7 +1254,7 @@ namespace fvm {
       for (std::size_t c = 0; c < n; c++)
         if (mask[c]) x[c] -= mean;
     }
-    (void) b;
+    ghost_smoothing = false;
     return it;
   }
 
@@ -1064,8 +1264,6 @@ namespace fvm {
   {
     const Block &b = block;
     const double V = b.cell_volume();
-    double *dc[3] = {dcoef[0].data(), dcoef[1].data(), dcoef[2].data()};
-    ex.fill_halo(b, dc, b.dim);
     double imb_sum = 0.0, ref = 0.0;
     for (int k = 0; k < b.n[2]; k++)
       for (int j = 0; j < b.n[1]; j++)
@@ -1110,11 +1308,29 @@ namespace fvm {
           pc.rhs[c] = -m;
           imb_sum += std::fabs(m);
         }
-    // the gas inventory (for the reference below) in the same reduction
-    double sums[4] = {imb_sum, ref, 0.0, local_gas_mass()};
+    // the gas inventory (for the reference below), the squared norm of the CG's first
+    // residual (the right-hand side) and the rows of the multigrid's direct coarse solve in the
+    // same reduction
+    double sums[5] = {imb_sum, ref, 0.0, local_gas_mass(), local_dot(pc.rhs, pc.rhs, owned_cells)};
     for (std::size_t c = 0; c < b.size; c++)
       if (owned_cells[c]) sums[2] += pc.rhs[c];
-    ex.sum(sums, 4);
+    const bool use_mg = settings.multigrid && !mg.empty();
+    // the operator and right-hand side on the ghost rings, for the finest smoothing of the
+    // multigrid (GasSolver::presmooth_with_ghosts): one exchange per solve saves two per
+    // V-cycle
+    halo_ready = settings.halo_shortcuts && use_mg && has_outlet;
+    if (halo_ready) {
+      double *fields[2 + 6];
+      int count = 0;
+      fields[count++] = pc.ap.data();
+      fields[count++] = pc.rhs.data();
+      for (int q = 0; q < 2 * b.dim; q++) fields[count++] = pc.an[q].data();
+      ex.fill_halo(b, fields, count);
+    }
+    if (use_mg)
+      coarse_operators(sums, 5);
+    else
+      ex.sum(sums, 5);
     if (!has_outlet) {
       // closed or periodic: the mean imbalance is the round-off of sum(alpha - alpha_old),
       // which no velocity can remove; measure the residual without it
@@ -1134,8 +1350,10 @@ namespace fvm {
     // so that the gas mass balance closes to round-off
     const bool last = final_iteration_u && residual < settings.tolerance;
     const double rtol = last ? settings.pressure_rtol : settings.pressure_rtol_inner;
-    iterations += pcg(pc, owned_cells, pcorr, rtol, 1e-15 * inventory_rate,
-                      settings.max_pressure_iterations, !has_outlet);
+    iterations +=
+        pcg(pc, owned_cells, pcorr, rtol, 1e-15 * inventory_rate, settings.max_pressure_iterations,
+            !has_outlet, use_mg, has_outlet ? &sums[4] : nullptr);
+    halo_ready = false;
     ex.fill_halo(b, pcorr.data());
     fill_bc(pcorr, Kind::pcorr, -1);
     for (int d = 0; d < b.dim; d++) {
@@ -1145,7 +1363,7 @@ namespace fvm {
     }
     for (std::size_t c = 0; c < b.size; c++)
       if (owned_cells[c]) p[c] += pcorr[c];
-    update_ghosts();
+    update_flow_ghosts(false);
     return residual;
   }
 
@@ -1187,17 +1405,21 @@ namespace fvm {
     const Block &b = block;
     for (int d = 0; d < b.dim; d++) u_old[d] = u[d];
     update_ghosts();
-    rep.inventory_before = ex.sum(local_gas_mass(alpha_old, rho_old));
+    // alpha_old and rho_old do not change in the step: summed with the balances at its end
+    const double inventory_before = local_gas_mass(alpha_old, rho_old);
     for (int it = 1; it <= settings.max_iterations; it++) {
       rep.iterations = it;
       double res = 0.0, ref = 0.0;
       for (int d = 0; d < b.dim; d++) res += assemble_momentum(d, dt, ref);
-      double rr[2] = {res, ref};
-      ex.sum(rr, 2);
+      // the momentum residual and the norms of the momentum solves' first residuals summed in
+      // one reduction (the gas step is bound by the latency of its reductions)
+      double rr[2 + 3] = {res, ref, 0.0, 0.0, 0.0};
+      momentum_start(rr + 2);
+      ex.sum(rr, 2 + b.dim);
       rep.residual_u = rr[1] > 0 ? rr[0] / rr[1] : 0.0;
       if (!std::isfinite(rep.residual_u)) break;    // overflowed: the caller's check stops the run
-      solve_momentum(settings.momentum_rtol, settings.max_momentum_iterations);
-      update_ghosts();
+      solve_momentum(settings.momentum_rtol, settings.max_momentum_iterations, rr + 2);
+      update_flow_ghosts(true);
       rep.residual_c =
           pressure_correction(dt, rep.pressure_iterations, rep.residual_u < settings.tolerance);
       if (rep.residual_u < settings.tolerance && rep.residual_c < settings.tolerance) {
@@ -1205,12 +1427,14 @@ namespace fvm {
         break;
       }
     }
-    double flows[4] = {0.0, 0.0, local_gas_mass(), 0.0};    // in, out, inventory, source
+    // in, out, inventory, source, inventory before
+    double flows[5] = {0.0, 0.0, local_gas_mass(), 0.0, inventory_before};
     local_boundary_flow(flows);
     if (!drag.mass.empty())
       for (std::size_t c = 0; c < b.size; c++)
         if (owned_cells[c]) flows[3] += drag.mass[c];
-    ex.sum(flows, 4);
+    ex.sum(flows, 5);
+    rep.inventory_before = flows[4];
     rep.mass_in = flows[0] * dt;
     rep.mass_out = flows[1] * dt;
     rep.inventory_after = flows[2];

@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <vector>
 
 namespace sdph {
@@ -53,6 +54,11 @@ namespace fvm {
     bool second_order = true;     // TVD deferred correction (false: pure upwind)
     bool multigrid = true;        // aggregation multigrid V-cycle as the CG preconditioner
     bool direct_coarse = true;    // its coarsest level solved directly (else by sweeps)
+    // the multigrid's ghosts computed where their owners' values are known, instead of
+    // exchanged (the V-cycle's finest pre-smoothing and the level above the direct solve):
+    // the same results bit for bit with fewer exchanges; false, the plain exchanges (for the
+    // test that shows it, tests/mpi/test_fvm_solver_ranks.cpp)
+    bool halo_shortcuts = true;
     // full gas stress of T1-5 (transpose and -(2/3) div v terms, deferred); false: only the
     // Laplacian part div(alpha mu grad v)
     bool full_stress = true;
@@ -251,9 +257,15 @@ namespace fvm {
     // y = A x on the cells of mask (x's ghost layer already filled)
     static void multiply(const Block &b, const Stencil &s, const std::vector<char> &mask,
                          const std::vector<double> &x, std::vector<double> &y);
-    int solve_momentum(double rtol, int maxit);
+    void momentum_start(double *rr);
+    int solve_momentum(double rtol, int maxit, const double *rr);
+    // operators_ready: the multigrid's coarse operators are built for s (coarse_operators and
+    // factor_direct_coarse done); r0_squared: the summed squared norm of the masked right-hand
+    // side when the caller has it (nullptr: computed here; not for a singular system)
     int pcg(const Stencil &s, const std::vector<char> &mask, std::vector<double> &x, double rtol,
-            double atol, int maxit, bool singular);
+            double atol, int maxit, bool singular, bool operators_ready = false,
+            const double *r0_squared = nullptr);
+    void update_flow_ghosts(bool with_dcoef);
     double local_dot(const std::vector<double> &a, const std::vector<double> &b,
                      const std::vector<char> &mask) const;    // this rank's part
     double dot(const std::vector<double> &a, const std::vector<double> &b,
@@ -295,13 +307,39 @@ namespace fvm {
              static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(offset[2] + k));
       }
     } direct;
+    // The CG's convergence test |r| <= target summed with the direct coarse solve's
+    // right-hand side (local: this rank's part of r.r); converged: the V-cycle stopped there.
+    struct CoarseCheck {
+      bool on = false, converged = false;
+      double local = 0.0, target = 0.0;
+    } coarse_check;
     void setup_direct_coarse();
-    void factor_direct_coarse();
+    // sums the coarsest level's rows (assembled by coarse_operators) over the ranks, with the
+    // caller's `count` further values appended to the same reduction, and factors them
+    void factor_direct_coarse(double *extra = nullptr, int count = 0);
     void solve_direct_coarse(Level &L);
     void build_hierarchy();
-    void coarse_operators();
-    void smooth(Level &L, int sweeps, bool zero_start, bool backward);
+    // Galerkin operators of the coarse levels from pc; `count` values of the caller summed in
+    // the same reduction as the direct coarse rows (alone without the direct solve)
+    void coarse_operators(double *extra = nullptr, int count = 0);
+    // halo_current: L.z's inner ghost layer is current, the first half sweep needs no fill
+    void smooth(Level &L, int sweeps, bool zero_start, bool backward, bool halo_current = false);
     void vcycle(std::size_t l);
+    void correct_inner_halo_from_direct(Level &L);
+    // The finest level's pre-smoothing and the CG's residual also on the two ghost rings that
+    // other ranks own (no exchange in the pre-smoothing, GasSolver::presmooth_with_ghosts):
+    // their cells (ring 0: next to the owned block, ring 1: beyond), their owners' colour,
+    // whether pc's halo is filled for this solve, and whether the solve uses them.
+    std::array<std::vector<std::size_t>, 2> ghost_ring;
+    std::vector<char> ghost_colour;
+    std::vector<std::pair<std::size_t, double>> ghost_values;
+    bool halo_ready = false, ghost_smoothing = false;
+    void setup_ghost_rings();
+    void presmooth_with_ghosts(Level &L);
+    static double relaxed(const Level &L, std::size_t c);
+    static void half_sweep(Level &L, int colour);
+    void multiply_on_rings(const Stencil &s, const std::vector<double> &x,
+                           std::vector<double> &y) const;
     void apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
                   std::vector<double> &x, std::vector<double> &y);
   };
