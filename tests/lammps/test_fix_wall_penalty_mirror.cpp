@@ -229,3 +229,34 @@ variable beyond equal f_sides[7]+f_floor[4]
     }
   }
 }
+
+// A run continued from write_restart / read_restart (the fixes re-specified) is the run
+// continued by a second run command: the mirror planes are found again from the walls, the
+// pair's settings come from the restart file.  Measured: positions, velocities and Theta bit
+// for bit, the walls' loads equal.  (Against one unbroken run a split differs: a run's setup
+// computes the forces with vest = v and the corrected rho, Theta, T instead of the predicted
+// ones, 1e-6 of the largest velocity after one step.)
+TEST(FixWallPenaltyMirror, RestartContinuesLikeASecondRun)
+{
+  const std::string scene = stirred_bed_scene(10, 10) + R"(
+pair_style sdph/ktgf 0.00855 kernel wendland
+pair_coeff * * 3060 0.9 30 0.63 840 1.0
+timestep 5e-5
+)";
+  const std::string setup = "fix int all sdph\nfix 2d all enforce2d\n"
+                            "fix g all gravity 9.81 vector 0 -1 0\n"
+                            "fix floor all wall/penalty ylo EDGE normal repulsive stiffness 2\n"
+                            "fix m all wall/penalty xlo EDGE xhi EDGE normal mirror\n";
+  const std::string file = scratch_dir("wall_mirror_restart") + "/mirror.restart";
+  auto whole = make_lammps();
+  commands(whole.get(), scene + setup + "run 100\nwrite_restart " + file + "\nrun 100");
+  auto second = make_lammps();
+  commands(second.get(), "read_restart " + file + "\n" + setup + "run 100");
+  expect_same_atoms(whole.get(), second.get(), {"x", "y", "vx", "vy", "theta"}, 0.0, 1e-300);
+  auto *m1 = whole->modify->fix[whole->modify->find_fix("m")];
+  auto *m2 = second->modify->fix[second->modify->find_fix("m")];
+  int compared = 0;
+  for (int k = 0; k < 6; k++, compared++) EXPECT_EQ(m1->compute_vector(k), m2->compute_vector(k));
+  EXPECT_GT(std::fabs(m1->compute_vector(0)), 1.0) << "the bed presses on the xlo mirror";
+  EXPECT_EQ(compared, 6);
+}

@@ -242,22 +242,7 @@ TEST(FixWallPenaltyRanks, AdaptiveTimestepFollowsTheWallsOnBothRanks)
 // walls' loads within 1e-9 of the largest.
 namespace {
 
-const char *mirror_build = R"(
-units si
-dimension 2
-atom_style sdph
-atom_modify map array
-boundary f f p
-lattice sq 0.0057 origin 0.5 0.5 0
-region box block 0 12 0 16 -0.5 0.5
-create_box 1 box
-region bed block 0 12 0 12 -0.5 0.5
-create_atoms 1 region bed
-set_sdph all mass $(0.55*3060*0.0057^2) rho $(0.55*3060) dmean 285e-6 theta 1e-3 temp 300
-variable vx atom 0.3*sin(x/0.01+y/0.013)
-variable vy atom 0.2*cos(x/0.007-y/0.011)
-velocity all set v_vx v_vy 0 units box
-)";
+const std::string mirror_build = stirred_bed_scene(12, 12);
 
 const char *mirror_run = R"(
 pair_style sdph/ktgf 0.00855 kernel wendland

@@ -224,6 +224,27 @@ timestep 5e-5
 )";
 }
 
+std::string stirred_bed_scene(int columns, int rows)
+{
+  const std::string c = std::to_string(columns), r = std::to_string(rows);
+  return R"(
+units si
+dimension 2
+atom_style sdph
+atom_modify map array
+boundary f f p
+lattice sq 0.0057 origin 0.5 0.5 0
+region box block 0 )" +
+      c + " 0 " + std::to_string(rows + 4) + " -0.5 0.5\ncreate_box 1 box\nregion bed block 0 " +
+      c + " 0 " + r + R"( -0.5 0.5
+create_atoms 1 region bed
+set_sdph all mass $(0.55*3060*0.0057^2) rho $(0.55*3060) dmean 285e-6 theta 1e-3 temp 300
+variable vx atom 0.3*sin(x/0.01+y/0.013)
+variable vy atom 0.2*cos(x/0.007-y/0.011)
+velocity all set v_vx v_vy 0 units box
+)";
+}
+
 std::string case_a_column_scene()
 {
   return R"(

@@ -82,6 +82,11 @@ std::string case_a_column_scene();
 // boundary `x_boundary` ("p" or "f"); no walls.
 std::string resting_bed_scene(const std::string &x_boundary);
 
+// A stirred bed (2-D, boundary f f p): `columns` x `rows` SDPH particles of the paper's
+// grains (spacing 5.7 mm, alpha_s 0.55, Theta 1e-3) in a box 4 rows taller, moving with a
+// smooth velocity field of 0.3 m/s; no pair, no fixes.
+std::string stirred_bed_scene(int columns, int rows);
+
 // Rank and size of MPI_COMM_WORLD.
 int world_rank();
 int world_size();
