@@ -870,6 +870,61 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
   });
 }
 
+template <int DIM, bool HEAT>
+PairSDPHKTGF::PairTerms<DIM> PairSDPHKTGF::pair_terms(const ForceSite<DIM> &si, const HeatSite *hi,
+                                                      const ForceSite<DIM> &sj, const HeatSite *hj,
+                                                      double wf, const PairConstants &k)
+{
+  PairTerms<DIM> p;
+  double gw[DIM], vij[DIM];
+  for (int a = 0; a < DIM; a++) {
+    p.del[a] = si.x[a] - sj.x[a];
+    gw[a] = p.del[a] * wf;
+    vij[a] = si.v[a] - sj.v[a];
+  }
+  // sums start from their first term, not from 0.0 (x + 0.0 is not free in IEEE)
+  double rsq = p.del[0] * p.del[0], vr = vij[0] * p.del[0];
+  for (int a = 1; a < DIM; a++) {
+    rsq += p.del[a] * p.del[a];
+    vr += vij[a] * p.del[a];
+  }
+  // 1 / (r^2 + eta^2) and 1 / mean(rho) from one division
+  const double r2_eta = rsq + k.eta2, rho_sum = si.rho + sj.rho;
+  const double inv_product = 1.0 / (r2_eta * rho_sum);
+  const double inv_r2 = inv_product * rho_sum;
+  const double inv_mean_rho = 2.0 * r2_eta * inv_product;
+
+  // Monaghan artificial viscosity for approaching pairs, without a branch (vr < 0 is
+  // unpredictable): for vr >= 0, mu = 0 and Pi_ij = +0, as the zero it replaces
+  const double mu = k.h * std::min(vr, 0.0) * inv_r2;
+  const double c_ij = 0.5 * (si.c + sj.c);
+  const double pi_ij = (-k.alpha * c_ij * mu + k.beta * mu * mu) * inv_mean_rho;
+
+  // S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, t = S . grad_i W_ij
+  double t[DIM];
+  pair_traction<DIM>(si.sigma_rho2, sj.sigma_rho2, pi_ij, gw, t);
+  const double mm = si.m * sj.m;
+  for (int a = 0; a < DIM; a++) p.f[a] = mm * t[a];
+  p.vgw = vij[0] * gw[0];
+  p.work = vij[0] * t[0];
+  for (int a = 1; a < DIM; a++) {
+    p.vgw += vij[a] * gw[a];
+    p.work += vij[a] * t[a];
+  }
+  // work on the mean flow that becomes granular heat: all of it but that of the packing
+  // pressure, which is elastic (stored as e_el(rho) = int p_fr / rho^2 drho)
+  p.work += (si.p_fr_rho2 + sj.p_fr_rho2) * p.vgw;
+
+  // conduction (Cleary & Monaghan 1999; sdph_conduction.h): r_ij . grad_i W_ij = rsq wf
+  const double cond = rsq * wf * inv_r2 * si.inv_rho * sj.inv_rho;
+  p.q_theta =
+      cond * sdph::arithmetic_pair_conductivity(si.k_theta, sj.k_theta) * (si.theta - sj.theta);
+  p.q_heat = 0.0;
+  if constexpr (HEAT)
+    p.q_heat = cond * sdph::harmonic_pair_conductivity(hi->k, hj->k) * (hi->temp - hj->temp);
+  return p;
+}
+
 template <int DIM, bool HEAT, bool WORK, bool TALLY>
 void PairSDPHKTGF::force_pass_loop(int newton_pair)
 {
@@ -878,10 +933,9 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
   double *drho = atom->drho, *dtheta = avec->dtheta, *dtemp = avec->dtemp;
   const int nlocal = atom->nlocal;
   const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
-  const double eta2 = 0.01 * h * h;
   const double *factor = pair_factor.data();
   const double third = 1.0 / 3.0;
-  const double alpha = av_alpha, beta = av_beta, hh = h;
+  const PairConstants constants = {av_alpha, av_beta, h, 0.01 * h * h};
 
   gather_force_data<DIM, HEAT>(nsum);
   PassBuffers<DIM> &buf = buffers<DIM>();
@@ -895,16 +949,11 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
   size_t k_pair = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    const ForceSite<DIM> &si = site[i];
-    const double mi = si.m, rhoi = si.rho, inv_rhoi = si.inv_rho, ci = si.c;
-    const double pi_fr = si.p_fr_rho2;
-    const double kti = si.k_theta, thetai = si.theta;
-    double khi = 0.0, tempi = 0.0, inv_ci = 0.0;
-    if constexpr (HEAT) {
-      khi = heat_site[i].k;
-      tempi = heat_site[i].temp;
-      inv_ci = heat_site[i].inv_c;
-    }
+    // i's record copied: read in every pair, it cannot change when the sums of j are written
+    const ForceSite<DIM> si = site[i];
+    const HeatSite *hi = HEAT ? &heat_site[i] : nullptr;
+    const double mi = si.m;
+    const double inv_ci = HEAT ? hi->inv_c : 0.0;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     // i's sums in registers (the sums of j are written in between)
@@ -914,72 +963,26 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
       const double wf = factor[k_pair];    // from the velocity-gradient pass
       if (wf == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
-      const ForceSite<DIM> &sj = site[j];
-      double del[DIM], gw[DIM], vij[DIM];
-      for (int a = 0; a < DIM; a++) {
-        del[a] = si.x[a] - sj.x[a];
-        gw[a] = del[a] * wf;
-        vij[a] = si.v[a] - sj.v[a];
-      }
-      // sums start from their first term, not from 0.0 (x + 0.0 is not free in IEEE)
-      double rsq = del[0] * del[0], vr = vij[0] * del[0];
-      for (int a = 1; a < DIM; a++) {
-        rsq += del[a] * del[a];
-        vr += vij[a] * del[a];
-      }
-      const double mj = sj.m;
-      // 1 / (r^2 + eta^2) and 1 / mean(rho) from one division
-      const double r2_eta = rsq + eta2, rho_sum = rhoi + sj.rho;
-      const double inv_product = 1.0 / (r2_eta * rho_sum);
-      const double inv_r2 = inv_product * rho_sum;
-      const double inv_mean_rho = 2.0 * r2_eta * inv_product;
-
-      // Monaghan artificial viscosity for approaching pairs, without a branch (vr < 0 is
-      // unpredictable): for vr >= 0, mu = 0 and Pi_ij = +0, as the zero it replaces
-      const double mu = hh * std::min(vr, 0.0) * inv_r2;
-      const double c_ij = 0.5 * (ci + sj.c);
-      const double pi_ij = (-alpha * c_ij * mu + beta * mu * mu) * inv_mean_rho;
-
-      // S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, t = S . grad_i W_ij
-      double t[DIM];
-      pair_traction<DIM>(si.sigma_rho2, sj.sigma_rho2, pi_ij, gw, t);
-      const double mm = mi * mj;
-      double fpair[3] = {0.0, 0.0, 0.0};
-      for (int a = 0; a < DIM; a++) fpair[a] = mm * t[a];
-      double vgw = vij[0] * gw[0], work = vij[0] * t[0];
-      for (int a = 1; a < DIM; a++) {
-        vgw += vij[a] * gw[a];
-        work += vij[a] * t[a];
-      }
-      // work on the mean flow that becomes granular heat: all of it but that of the packing
-      // pressure, which is elastic (stored as e_el(rho) = int p_fr / rho^2 drho)
-      work += (pi_fr + sj.p_fr_rho2) * vgw;
-
-      // conduction (Cleary & Monaghan 1999; sdph_conduction.h): r_ij . grad_i W_ij = rsq wf
-      const double cond = rsq * wf * inv_r2 * inv_rhoi * sj.inv_rho;
-      const double q_theta =
-          cond * sdph::arithmetic_pair_conductivity(kti, sj.k_theta) * (thetai - sj.theta);
-      double q_heat = 0.0;
-      if constexpr (HEAT)
-        q_heat = cond * sdph::harmonic_pair_conductivity(khi, heat_site[j].k) *
-            (tempi - heat_site[j].temp);
-
-      for (int a = 0; a < DIM; a++) fi[a] += fpair[a];
-      drhoi += mj * vgw;
-      if constexpr (WORK) dthetai -= mj * work * third;
-      dthetai += 2.0 / 3.0 * mj * q_theta;
-      if constexpr (HEAT) dtempi += mj * q_heat * inv_ci;
+      const HeatSite *hj = HEAT ? &heat_site[j] : nullptr;
+      const PairTerms<DIM> p = pair_terms<DIM, HEAT>(si, hi, site[j], hj, wf, constants);
+      const double mj = site[j].m;
+      for (int a = 0; a < DIM; a++) fi[a] += p.f[a];
+      drhoi += mj * p.vgw;
+      if constexpr (WORK) dthetai -= mj * p.work * third;
+      dthetai += 2.0 / 3.0 * mj * p.q_theta;
+      if constexpr (HEAT) dtempi += mj * p.q_heat * inv_ci;
       if (newton_pair || j < nlocal) {
         ForceSums<DIM> &sum = sums[j];
-        for (int a = 0; a < DIM; a++) sum.f[a] -= fpair[a];
-        sum.drho += mi * vgw;
-        if constexpr (WORK) sum.dtheta -= mi * work * third;
-        sum.dtheta -= 2.0 / 3.0 * mi * q_theta;
-        if constexpr (HEAT) sum.dtemp -= mi * q_heat * heat_site[j].inv_c;
+        for (int a = 0; a < DIM; a++) sum.f[a] -= p.f[a];
+        sum.drho += mi * p.vgw;
+        if constexpr (WORK) sum.dtheta -= mi * p.work * third;
+        sum.dtheta -= 2.0 / 3.0 * mi * p.q_theta;
+        if constexpr (HEAT) sum.dtemp -= mi * p.q_heat * hj->inv_c;
       }
       if constexpr (TALLY)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, fpair[0], fpair[1], fpair[2], del[0],
-                     del[1], DIM == 3 ? del[DIM - 1] : 0.0);    // z: 0 in 2-D
+        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, p.f[0], p.f[1],
+                     DIM == 3 ? p.f[DIM - 1] : 0.0, p.del[0], p.del[1],
+                     DIM == 3 ? p.del[DIM - 1] : 0.0);    // z: 0 in 2-D
     }
     ForceSums<DIM> &sum = sums[i];
     for (int a = 0; a < DIM; a++) sum.f[a] += fi[a];
@@ -1132,69 +1135,47 @@ template <int DIM, bool HEAT, bool WORK> void PairSDPHKTGF::mirror_force_pass(in
   auto *avec = AtomVecSDPH::of(atom);
   double *drho = atom->drho, *dtheta = avec->dtheta, *dtemp = avec->dtemp;
   const int nlocal = atom->nlocal;
-  constexpr int NS = DIM == 2 ? 3 : 6;
-  const double cutsq_all = 4.0 * h * h, eta2 = 0.01 * h * h;
+  const double cutsq_all = 4.0 * h * h, third = 1.0 / 3.0;
+  const PairConstants constants = {av_alpha, av_beta, h, 0.01 * h * h};
   const PassBuffers<DIM> &buf = buffers<DIM>();
   const ForceSite<DIM> *site = buf.force_sites.data();
   const HeatSite *heat_site = HEAT ? buf.heat_sites.data() : nullptr;
   mirror_force.assign(3 * mirrors.size(), 0.0);
 
-  // the pair force and rates of i with the image j' of j, the same as with a neighbour
-  // (force_pass_loop) at x_j' with v_j' and R sigma_j R; on i only, the wall takes the
-  // reaction
-  auto image_on = [&](int i, int j, const sdph::MirrorPlane &plane, std::size_t p) {
-    const ForceSite<DIM> &si = site[i], &sj = site[j];
-    double xj[DIM], vj[DIM], sigma_j[NS], del[DIM], gw[DIM], vij[DIM], t[DIM];
-    sdph::mirror_position<DIM>(plane, sj.x, xj);
+  // the pair terms of i with the image j' of j (force_pass_loop's, with j's record at x_j',
+  // v_j' and R sigma_j R); on i only, the wall takes the reaction
+  auto image_on = [&](int i, int j, const sdph::MirrorPlane &plane, std::size_t w) {
+    ForceSite<DIM> image = site[j];
+    sdph::mirror_position<DIM>(plane, site[j].x, image.x);
     double rsq = 0.0;
-    for (int a = 0; a < DIM; a++) {
-      del[a] = si.x[a] - xj[a];
-      rsq += del[a] * del[a];
-    }
+    for (int a = 0; a < DIM; a++) rsq += (site[i].x[a] - image.x[a]) * (site[i].x[a] - image.x[a]);
     if (rsq >= cutsq_all) return;
-    sdph::mirror_velocity<DIM>(plane, sj.v, vj);
-    sdph::mirror_stress<DIM>(plane, sj.sigma_rho2, sigma_j);
+    sdph::mirror_velocity<DIM>(plane, site[j].v, image.v);
+    sdph::mirror_stress<DIM>(plane, site[j].sigma_rho2, image.sigma_rho2);
     const double wf = sdph::kernel_gradient_factor(kernel, std::sqrt(rsq), h, DIM);
-    double vr = 0.0, vgw = 0.0;
+    const HeatSite *hi = HEAT ? &heat_site[i] : nullptr, *hj = HEAT ? &heat_site[j] : nullptr;
+    const PairTerms<DIM> p = pair_terms<DIM, HEAT>(site[i], hi, image, hj, wf, constants);
+    const double mj = image.m;
     for (int a = 0; a < DIM; a++) {
-      gw[a] = del[a] * wf;
-      vij[a] = si.v[a] - vj[a];
-      vr += vij[a] * del[a];
-      vgw += vij[a] * gw[a];
+      f[i][a] += p.f[a];
+      mirror_force[3 * w + a] += p.f[a];    // a ghost's: summed into its owner
     }
-    const double inv_r2 = 1.0 / (rsq + eta2);
-    const double mu = h * std::min(vr, 0.0) * inv_r2;
-    const double pi_ij =
-        (-av_alpha * 0.5 * (si.c + sj.c) * mu + av_beta * mu * mu) * 2.0 / (si.rho + sj.rho);
-    pair_traction<DIM>(si.sigma_rho2, sigma_j, pi_ij, gw, t);
-    const double mm = si.m * sj.m;
-    double work = 0.0;
-    for (int a = 0; a < DIM; a++) {
-      f[i][a] += mm * t[a];
-      mirror_force[3 * p + a] += mm * t[a];    // a ghost's: summed into its owner
-      work += vij[a] * t[a];
-    }
-    work += (si.p_fr_rho2 + sj.p_fr_rho2) * vgw;
     // the virial of a wall force, f . (x_i - x_plane) for the self image: half that of a pair
     // with its partner at x_j', i's share of the pair in a system holding the images (so the
     // virial pressure is that system's), all of it to i (i twice)
     if (evflag)
-      ev_tally_xyz(i, i, nlocal, newton_pair, 0.0, 0.0, 0.5 * mm * t[0], 0.5 * mm * t[1],
-                   DIM == 3 ? 0.5 * mm * t[DIM - 1] : 0.0, del[0], del[1],
-                   DIM == 3 ? del[DIM - 1] : 0.0);
-    const double cond = rsq * wf * inv_r2 * si.inv_rho * sj.inv_rho;
-    drho[i] += sj.m * vgw;
-    if constexpr (WORK) dtheta[i] -= sj.m * work / 3.0;
-    dtheta[i] += 2.0 / 3.0 * sj.m * cond *
-        sdph::arithmetic_pair_conductivity(si.k_theta, sj.k_theta) * (si.theta - sj.theta);
-    if constexpr (HEAT)
-      dtemp[i] += sj.m * cond * sdph::harmonic_pair_conductivity(heat_site[i].k, heat_site[j].k) *
-          (heat_site[i].temp - heat_site[j].temp) * heat_site[i].inv_c;
+      ev_tally_xyz(i, i, nlocal, newton_pair, 0.0, 0.0, 0.5 * p.f[0], 0.5 * p.f[1],
+                   DIM == 3 ? 0.5 * p.f[DIM - 1] : 0.0, p.del[0], p.del[1],
+                   DIM == 3 ? p.del[DIM - 1] : 0.0);
+    drho[i] += mj * p.vgw;
+    if constexpr (WORK) dtheta[i] -= mj * p.work * third;
+    dtheta[i] += 2.0 / 3.0 * mj * p.q_theta;
+    if constexpr (HEAT) dtemp[i] += mj * p.q_heat * hi->inv_c;
   };
   for_each_mirror_pair([&](int i, int j, const sdph::MirrorPlane &plane) {
-    const auto p = static_cast<std::size_t>(&plane - mirrors.data());
-    image_on(i, j, plane, p);
-    if (j != i && (newton_pair || j < nlocal)) image_on(j, i, plane, p);
+    const auto w = static_cast<std::size_t>(&plane - mirrors.data());
+    image_on(i, j, plane, w);
+    if (j != i && (newton_pair || j < nlocal)) image_on(j, i, plane, w);
   });
 }
 
