@@ -342,8 +342,7 @@ std::array<std::vector<int>, 3> FixFVMGas::cell_bounds() const
     const double shift = std::min(0.5 * neighbor->skin * set.ncells[d] / prd[d], 0.25);    // cells
     bounds[d].resize(np + 1);
     for (int m = 0; m < np; m++)
-      bounds[d][m] =
-          m == 0 ? 0 : static_cast<int>(std::ceil(split[d][m] * set.ncells[d] - 0.5 + shift));
+      bounds[d][m] = static_cast<int>(std::ceil(split[d][m] * set.ncells[d] - 0.5 + shift));
     bounds[d][np] = set.ncells[d];
   }
   return bounds;

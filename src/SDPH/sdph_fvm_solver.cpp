@@ -566,15 +566,8 @@ namespace fvm {
   void GasSolver::multiply(const Block &b, const Stencil &s, const std::vector<char> &mask,
                            const std::vector<double> &x, std::vector<double> &y)
   {
-    for (std::size_t c = 0; c < b.size; c++) {
-      if (!mask[c]) continue;
-      double v = s.ap[c] * x[c];
-      for (int e = 0; e < b.dim; e++) {
-        const int se = b.stride[e];
-        v -= s.an[2 * e][c] * x[c - se] + s.an[2 * e + 1][c] * x[c + se];
-      }
-      y[c] = v;
-    }
+    for (std::size_t c = 0; c < b.size; c++)
+      if (mask[c]) y[c] = row_product(b, s, x, c);
   }
 
   void GasSolver::apply_on(const Block &b, const Stencil &s, const std::vector<char> &mask,
@@ -694,16 +687,8 @@ namespace fvm {
   void GasSolver::multiply_on_rings(const Stencil &s, const std::vector<double> &x,
                                     std::vector<double> &y) const
   {
-    const Block &b = block;
     for (const auto &ring : ghost_ring)
-      for (std::size_t c : ring) {
-        double v = s.ap[c] * x[c];
-        for (int e = 0; e < b.dim; e++) {
-          const int se = b.stride[e];
-          v -= s.an[2 * e][c] * x[c - se] + s.an[2 * e + 1][c] * x[c + se];
-        }
-        y[c] = v;
-      }
+      for (std::size_t c : ring) y[c] = row_product(block, s, x, c);
   }
 
   void GasSolver::setup_direct_coarse()

@@ -255,6 +255,17 @@ namespace fvm {
     // and -(2/3) rho k terms), explicit in each outer iteration
     double extra_stress_force(int d, const int ijk[3]) const;
     // y = A x on the cells of mask (x's ghost layer already filled)
+    // (A x)_c, the five- (seven-) point row of cell c
+    static double row_product(const Block &b, const Stencil &s, const std::vector<double> &x,
+                              std::size_t c)
+    {
+      double v = s.ap[c] * x[c];
+      for (int e = 0; e < b.dim; e++) {
+        const int se = b.stride[e];
+        v -= s.an[2 * e][c] * x[c - se] + s.an[2 * e + 1][c] * x[c + se];
+      }
+      return v;
+    }
     static void multiply(const Block &b, const Stencil &s, const std::vector<char> &mask,
                          const std::vector<double> &x, std::vector<double> &y);
     void momentum_start(double *rr);
