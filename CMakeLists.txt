@@ -55,7 +55,11 @@ set_property(TARGET lmp PROPERTY SOURCES ${SDPH_LMP_MAIN})
 # SDPH_SANITIZE (tools/bootstrap sanitize): our sources, lmp's main and the tests with
 # AddressSanitizer and UBSan; LAMMPS's own sources are left as they are.
 option(SDPH_SANITIZE "Build SDPH's sources and the tests with -fsanitize=address,undefined" OFF)
+# -fno-math-errno: std::sqrt is the bare instruction, without the branch to the library call
+# that would set errno for a negative argument (nothing here reads errno after a math
+# function); the results are the same bits, the pair about 2 % faster (bench/README.md)
 set(SDPH_WARNINGS "-Wall;-Wextra;-Werror")
+set(SDPH_MATH_FLAGS "-fno-math-errno")
 set(SDPH_SANITIZE_FLAGS "")
 if(SDPH_SANITIZE)
   set(SDPH_SANITIZE_FLAGS
@@ -63,7 +67,7 @@ if(SDPH_SANITIZE)
   target_link_options(lmp PRIVATE ${SDPH_SANITIZE_FLAGS})
 endif()
 set_source_files_properties(${SDPH_SOURCES} ${SDPH_LMP_MAIN} TARGET_DIRECTORY lammps
-                            PROPERTIES COMPILE_OPTIONS "${SDPH_WARNINGS};${SDPH_SANITIZE_FLAGS}")
+                            PROPERTIES COMPILE_OPTIONS "${SDPH_WARNINGS};${SDPH_MATH_FLAGS};${SDPH_SANITIZE_FLAGS}")
 
 if(SDPH_ENABLE_TESTS)
   enable_testing()

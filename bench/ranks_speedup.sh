@@ -11,16 +11,19 @@
 #   bench/ranks_speedup.sh
 #
 # Environment: PAIRS (default 5), VARS (as in speed_vs_baseline.sh), LMP (default
-# build/lmp), OUT (folder of the runs, default a new ${TMPDIR:-/tmp}/sdph_ranks.XXXX).
+# build/lmp), OUT (folder of the runs, default a new ${TMPDIR:-/tmp}/sdph_ranks.XXXX),
+# MPI_OPTIONS (more mpirun options, e.g. "--bind-to none"; Open MPI binds 2 ranks to cores).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 PAIRS=${PAIRS:-5}
-VARS=${VARS:--var dtadapt 0.7 -var gasevery 2 -var thermo 80}
+VARS=${VARS:--var dtadapt 0.7 -var gasevery 4 -var thermo 80}
 LMP=$(realpath "${LMP:-$here/build/lmp}")
 OUT=${OUT:-$(mktemp -d "${TMPDIR:-/tmp}/sdph_ranks.XXXX")}
 mkdir -p "$OUT"
 mpi=(mpirun -np 2 --oversubscribe)
 [ "$(id -u)" = 0 ] && mpi+=(--allow-run-as-root)
+# shellcheck disable=SC2206
+mpi+=(${MPI_OPTIONS:-})
 
 run() { # ranks pair: one run in OUT/npN.K; prints "wall loop pair" (s)
   local np=$1 k=$2 dir launch=() start end

@@ -14,7 +14,7 @@
 #
 # Environment: PAIRS (rounds, default 3), STEPS3D (steps of the 3-D bed, default 300),
 # VARS (-var options for the current binary's bubble runs; default "-var dtadapt 0.7 -var
-# gasevery 2 -var thermo 80"; VARS=" " runs bed.in's defaults), GASEVERY3D (the 3-D bed's
+# gasevery 4 -var thermo 80"; VARS=" " runs bed.in's defaults), GASEVERY3D (the 3-D bed's
 # gas interval for the current binary, default 2),
 # BASE_VARS (the same for the baseline's), OUT (folder of the runs, default a new
 # ${TMPDIR:-/tmp}/sdph_speed.XXXX; REUSE=1 keeps its complete runs), JOBS (build jobs),
@@ -26,9 +26,9 @@ JOBS=${JOBS:-2}
 PAIRS=${PAIRS:-3}
 STEPS3D=${STEPS3D:-300}
 # the current tree's fast settings of the scene (bench/README.md "Speed against the baseline"):
-# the timestep follows 0.7 of the pair's limit, the gas every 2 steps, thermo (the D_e samples)
+# the timestep follows 0.7 of the pair's limit, the gas every 4 steps, thermo (the D_e samples)
 # about every 0.01 s as the baseline's
-VARS=${VARS:--var dtadapt 0.7 -var gasevery 2 -var thermo 80}
+VARS=${VARS:--var dtadapt 0.7 -var gasevery 4 -var thermo 80}
 BASE_VARS=${BASE_VARS:-}
 tag=speed_vs_baseline
 # shellcheck source=bench/baseline_tree.sh

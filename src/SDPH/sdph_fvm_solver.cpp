@@ -598,10 +598,17 @@ namespace fvm {
         C.coarsened[d] = can;
         if (can) {
           any = true;
-          // pairs of cells; an odd count ends with a triple (a lone cell would be a weak
-          // aggregate: on 2 ranks of 25 columns each, one at every rank edge cost 30 % more
-          // CG iterations)
+          // pairs of cells; of an odd count, one cell is left single at a wall of the block,
+          // or, where the block has no wall along d, three make the last aggregate.  On 2
+          // ranks of 25 columns each (examples/bubble-orifice, res 1, the first 0.1 s after
+          // the jump), CG iterations per gas step: 13.3 so, 13.0 on 1 rank; 16.9 with the
+          // triple next to the other rank's block, 16.3 with it at the wall; a single cell
+          // next to the other rank's block cost 30 % more than the triple (earlier)
           C.b.n[d] = fb.n[d] / 2;
+          if (fb.n[d] % 2 == 1 && !fb.periodic[d] && (fb.at_low(d) || fb.at_high(d))) {
+            C.lone_at[d] = fb.at_high(d) ? 1 : -1;
+            C.b.n[d] += 1;
+          }
         }
         // keep the edge flags (at_low / at_high) that the halo exchange relies on
         C.b.lo[d] = fb.at_low(d) ? 0 : 1;

@@ -294,8 +294,18 @@ namespace fvm {
       std::vector<double> z, r, t;
       std::vector<std::size_t> parent;    // finer level's storage index -> this level's
       bool coarsened[3] = {false, false, false};
+      // an odd count of finer cells along d: pairs and one single cell at a wall (lone_at 1:
+      // the high end, -1: the low end), or, in a block without a wall along d, pairs and a
+      // triple at the high end (lone_at 0)
+      int lone_at[3] = {0, 0, 0};
       // this level's cell along axis d of the finer level's cell i
-      int aggregate(int d, int i) const { return coarsened[d] ? std::min(i / 2, b.n[d] - 1) : i; }
+      int aggregate(int d, int i) const
+      {
+        if (!coarsened[d]) return i;
+        if (lone_at[d] < 0) return (i + 1) / 2;
+        if (lone_at[d] > 0) return i / 2;
+        return std::min(i / 2, b.n[d] - 1);
+      }
     };
     std::vector<Level> mg;    // mg[0]: the pressure grid itself (coefficients copied from pc)
     // The coarsest level solved directly instead of by Gauss-Seidel sweeps: each rank sums

@@ -14,6 +14,7 @@
 #include <mpi.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,9 @@ struct Run {
   int waits = 0, pressure_iterations = 0;
 };
 
-Run run_steps(int nx, bool periodic_x, bool shortcuts)
+// 4 gas steps on the grid of nx x 24 cells cut in half along x between the 2 ranks, or
+// (serial) the whole grid on each rank alone
+Run run_steps(int nx, bool periodic_x, bool shortcuts, bool serial = false)
 {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -36,15 +39,17 @@ Run run_steps(int nx, bool periodic_x, bool shortcuts)
   b.nglobal[1] = 24;
   b.h[0] = b.h[1] = 0.01;
   b.periodic[0] = periodic_x;
-  const int cut = nx / 2;
-  b.lo[0] = rank == 0 ? 0 : cut;
-  b.n[0] = rank == 0 ? cut : nx - cut;
+  const int cut = serial ? nx : nx / 2;
+  const int part = serial ? 0 : rank;
+  b.lo[0] = part == 0 ? 0 : cut;
+  b.n[0] = part == 0 ? cut : nx - cut;
   b.n[1] = 24;
   b.finalize();
-  int procneigh[3][2], procgrid[3] = {2, 1, 1};
-  for (int d = 0; d < 3; d++) procneigh[d][0] = procneigh[d][1] = d == 0 ? 1 - rank : rank;
+  int procneigh[3][2], procgrid[3] = {serial ? 1 : 2, 1, 1};
+  for (int d = 0; d < 3; d++)
+    procneigh[d][0] = procneigh[d][1] = d == 0 && !serial ? 1 - rank : (serial ? 0 : rank);
   Run out;
-  MpiExchange ex(MPI_COMM_WORLD, procneigh, procgrid, [&out](bool before) {
+  MpiExchange ex(serial ? MPI_COMM_SELF : MPI_COMM_WORLD, procneigh, procgrid, [&out](bool before) {
     if (before) out.waits++;
   });
   std::array<FaceBc, 6> bc;
@@ -107,4 +112,27 @@ TEST(FvmSolverRanks, ShortcutsGiveTheSameStepsWithAnOddCountBeforeTheCut)
 TEST(FvmSolverRanks, ShortcutsGiveTheSameStepsAcrossAPeriodicCut)
 {
   check_same_steps(22, true, "22 columns, periodic");
+}
+
+// Ranks of an odd count of columns each: the multigrid leaves one column single at each
+// rank's wall (sdph_fvm_solver.cpp, build_hierarchy), and the CG needs about the iterations of
+// one rank.  Measured, 4 steps on 2 x 11 columns: 134 on 2 ranks, 130 on one; with a triple
+// at the rank edge instead (before), 176 against 137.
+TEST(FvmSolverRanks, AnOddCountPerRankNeedsTheIterationsOfOneRank)
+{
+  int nprocs = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &nprocs);
+  ASSERT_EQ(nprocs, 2);
+  const ::Run parallel = run_steps(22, false, true), serial = run_steps(22, false, true, true);
+  ASSERT_EQ(serial.p.size(), 2 * parallel.p.size());
+  EXPECT_GT(serial.pressure_iterations, 4);
+  EXPECT_LE(parallel.pressure_iterations, 1.1 * serial.pressure_iterations)
+      << "CG iterations of 4 gas steps on 2 ranks " << parallel.pressure_iterations
+      << ", on 1 rank " << serial.pressure_iterations;
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("[ odd count per rank ] CG iterations of 4 gas steps, 2 x 11 columns: %d on 2 "
+                "ranks, %d on 1\n",
+                parallel.pressure_iterations, serial.pressure_iterations);
 }
