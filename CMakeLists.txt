@@ -57,7 +57,7 @@ set_property(TARGET lmp PROPERTY SOURCES ${SDPH_LMP_MAIN})
 option(SDPH_SANITIZE "Build SDPH's sources and the tests with -fsanitize=address,undefined" OFF)
 # -fno-math-errno: std::sqrt is the bare instruction, without the branch to the library call
 # that would set errno for a negative argument (nothing here reads errno after a math
-# function); the results are the same bits, the pair about 2 % faster (bench/README.md)
+# function); the results are the same bits, the pair 1-2 % faster (bench/README.md)
 set(SDPH_WARNINGS "-Wall;-Wextra;-Werror")
 set(SDPH_MATH_FLAGS "-fno-math-errno")
 set(SDPH_SANITIZE_FLAGS "")

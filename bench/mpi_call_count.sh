@@ -9,8 +9,9 @@
 #
 #   bench/mpi_call_count.sh
 #
-# Environment: LMP (default the tree's build/lmp), NP (ranks, default 2), VARS (default the
-# bench's fast mode "-var dtadapt 0.7 -var gasevery 2 -var thermo 80"), T0 / T1 (default
+# Environment: LMP (default the tree's build/lmp), NP (ranks, default 2), VARS (default
+# "-var dtadapt 0.7 -var gasevery 2 -var thermo 80", the bench's fast mode until the gas went
+# to every 4 steps, kept so that the counts stay comparable with bench/README.md), T0 / T1 (default
 # 0.02 / 0.04 s after the jump: about 190 steps, 95 gas steps), OUT (folder of the runs,
 # default a new ${TMPDIR:-/tmp}/sdph_mpi_count.XXXX), TRACE=1 (also trace every synchronising
 # call and split its time into its own cost and each rank's wait for the other: a timing,
