@@ -45,9 +45,10 @@ Run run_steps(int nx, bool periodic_x, bool shortcuts, bool serial = false)
   b.n[0] = part == 0 ? cut : nx - cut;
   b.n[1] = 24;
   b.finalize();
+  // the neighbours along x: the other rank, or this one (rank 0 of MPI_COMM_SELF) alone
+  const int self = serial ? 0 : rank, other = serial ? 0 : 1 - rank;
   int procneigh[3][2], procgrid[3] = {serial ? 1 : 2, 1, 1};
-  for (int d = 0; d < 3; d++)
-    procneigh[d][0] = procneigh[d][1] = d == 0 && !serial ? 1 - rank : (serial ? 0 : rank);
+  for (int d = 0; d < 3; d++) procneigh[d][0] = procneigh[d][1] = d == 0 ? other : self;
   Run out;
   MpiExchange ex(serial ? MPI_COMM_SELF : MPI_COMM_WORLD, procneigh, procgrid, [&out](bool before) {
     if (before) out.waits++;
