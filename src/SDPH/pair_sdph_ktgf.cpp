@@ -935,7 +935,7 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
   const int nsum = newton_pair ? nlocal + atom->nghost : nlocal;
   const double *factor = pair_factor.data();
   const double third = 1.0 / 3.0;
-  const PairConstants constants = {av_alpha, av_beta, h, 0.01 * h * h};
+  const PairConstants constants = pair_constants();
 
   gather_force_data<DIM, HEAT>(nsum);
   PassBuffers<DIM> &buf = buffers<DIM>();
@@ -1136,7 +1136,7 @@ template <int DIM, bool HEAT, bool WORK> void PairSDPHKTGF::mirror_force_pass(in
   double *drho = atom->drho, *dtheta = avec->dtheta, *dtemp = avec->dtemp;
   const int nlocal = atom->nlocal;
   const double cutsq_all = 4.0 * h * h, third = 1.0 / 3.0;
-  const PairConstants constants = {av_alpha, av_beta, h, 0.01 * h * h};
+  const PairConstants constants = pair_constants();
   const PassBuffers<DIM> &buf = buffers<DIM>();
   const ForceSite<DIM> *site = buf.force_sites.data();
   const HeatSite *heat_site = HEAT ? buf.heat_sites.data() : nullptr;

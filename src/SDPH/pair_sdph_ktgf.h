@@ -131,6 +131,7 @@ class PairSDPHKTGF : public Pair {
   struct PairConstants {
     double alpha, beta, h, eta2;    // artificial viscosity, smoothing length, 0.01 h^2
   };
+  PairConstants pair_constants() const { return {av_alpha, av_beta, h, 0.01 * h * h}; }
   template <int DIM, bool HEAT>
   static PairTerms<DIM> pair_terms(const ForceSite<DIM> &si, const HeatSite *hi,
                                    const ForceSite<DIM> &sj, const HeatSite *hj, double wf,

@@ -603,7 +603,7 @@ namespace fvm {
           // ranks of 25 columns each (examples/bubble-orifice, res 1, the first 0.1 s after
           // the jump), CG iterations per gas step: 13.3 so, 13.0 on 1 rank; 16.9 with the
           // triple next to the other rank's block, 16.3 with it at the wall; a single cell
-          // next to the other rank's block cost 30 % more than the triple (earlier)
+          // at every rank edge cost 30 % more CG iterations (measured before the triples)
           C.b.n[d] = fb.n[d] / 2;
           if (fb.n[d] % 2 == 1 && !fb.periodic[d] && (fb.at_low(d) || fb.at_high(d))) {
             C.lone_at[d] = fb.at_high(d) ? 1 : -1;

@@ -254,7 +254,6 @@ namespace fvm {
     // the part of stress_force beyond the Laplacian of the assembly (transpose, -(2/3) div v
     // and -(2/3) rho k terms), explicit in each outer iteration
     double extra_stress_force(int d, const int ijk[3]) const;
-    // y = A x on the cells of mask (x's ghost layer already filled)
     // (A x)_c, the five- (seven-) point row of cell c
     static double row_product(const Block &b, const Stencil &s, const std::vector<double> &x,
                               std::size_t c)
@@ -266,6 +265,7 @@ namespace fvm {
       }
       return v;
     }
+    // y = A x on the cells of mask (x's ghost layer already filled)
     static void multiply(const Block &b, const Stencil &s, const std::vector<char> &mask,
                          const std::vector<double> &x, std::vector<double> &y);
     void momentum_start(double *rr);
