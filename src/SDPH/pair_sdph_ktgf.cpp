@@ -50,6 +50,7 @@
 #include "sdph_conduction.h"
 #include "sdph_evaporation.h"
 #include "sdph_kernel.h"
+#include "sdph_lanes.h"
 #include "timer.h"
 #include "tokenizer.h"
 #include "update.h"
@@ -77,8 +78,9 @@ constexpr int gradv_2d[4] = {0, 1, 3, 4};
 // the stress components a 2-D force pass reads (forward comm 3 + 4 instead of 6 + 4)
 constexpr int stress_2d[3] = {XX, YY, XY};
 
-// t = S . g for the symmetric S (xx yy zz xy xz yz); in 2-D g_z = 0 and t_z is not needed
-template <int DIM> inline void contract(const double *S, const double *g, double *t)
+// t = S . g for the symmetric S (xx yy zz xy xz yz); in 2-D g_z = 0 and t_z is not needed.
+// V: double, or Lanes (two pairs at a time)
+template <int DIM, class V> inline void contract(const V *S, const V *g, V *t)
 {
   if constexpr (DIM == 2) {
     t[0] = S[XX] * g[0] + S[XY] * g[1];
@@ -92,17 +94,16 @@ template <int DIM> inline void contract(const double *S, const double *g, double
 
 // t = S . g with S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I from the force pass's packed
 // stresses (2-D: xx yy xy; 3-D: xx yy zz xy xz yz)
-template <int DIM>
-inline void pair_traction(const double *si, const double *sj, double pi_ij, const double *g,
-                          double *t)
+template <int DIM, class V>
+inline void pair_traction(const V *si, const V *sj, V pi_ij, const V *g, V *t)
 {
   if constexpr (DIM == 2) {
-    const double sxx = si[0] + sj[0] - pi_ij, syy = si[1] + sj[1] - pi_ij;
-    const double sxy = si[2] + sj[2];
+    const V sxx = si[0] + sj[0] - pi_ij, syy = si[1] + sj[1] - pi_ij;
+    const V sxy = si[2] + sj[2];
     t[0] = sxx * g[0] + sxy * g[1];
     t[1] = sxy * g[0] + syy * g[1];
   } else {
-    double S[6];
+    V S[6];
     S[XX] = si[0] + sj[0] - pi_ij;
     S[YY] = si[1] + sj[1] - pi_ij;
     S[ZZ] = si[2] + sj[2] - pi_ij;
@@ -111,6 +112,100 @@ inline void pair_traction(const double *si, const double *sj, double pi_ij, cons
     S[YZ] = si[5] + sj[5];
     contract<DIM>(S, g, t);
   }
+}
+
+using sdph::lane_min;
+#ifdef SDPH_LANES
+using sdph::Lanes;
+
+// two ForceSites (or one twice), field by field in the two lanes
+template <int DIM> struct SiteLanes {
+  Lanes x[DIM], v[DIM], sigma_rho2[DIM == 2 ? 3 : 6];
+  Lanes c, p_fr_rho2, k_theta, theta, m, rho, inv_rho;
+};
+template <int DIM, class Site> inline SiteLanes<DIM> site_lanes(const Site &s0, const Site &s1)
+{
+  SiteLanes<DIM> s;
+  for (int a = 0; a < DIM; a++) {
+    s.x[a] = Lanes{s0.x[a], s1.x[a]};
+    s.v[a] = Lanes{s0.v[a], s1.v[a]};
+  }
+  for (int k = 0; k < (DIM == 2 ? 3 : 6); k++)
+    s.sigma_rho2[k] = Lanes{s0.sigma_rho2[k], s1.sigma_rho2[k]};
+  s.c = Lanes{s0.c, s1.c};
+  s.p_fr_rho2 = Lanes{s0.p_fr_rho2, s1.p_fr_rho2};
+  s.k_theta = Lanes{s0.k_theta, s1.k_theta};
+  s.theta = Lanes{s0.theta, s1.theta};
+  s.m = Lanes{s0.m, s1.m};
+  s.rho = Lanes{s0.rho, s1.rho};
+  s.inv_rho = Lanes{s0.inv_rho, s1.inv_rho};
+  return s;
+}
+#endif
+
+// The terms of a pair but its heat flux (PairSDPHKTGF::pair_terms), from i's and j's records:
+// ForceSite with V = double, or SiteLanes with V = Lanes for two pairs at once (the same
+// operations in the same order in each lane, so the same bits)
+template <int DIM, class V> struct PairCore {
+  V del[DIM], f[DIM], vgw, work, q_theta;
+  V conduction;    // m_j's factor of the conduction sums but K_ij (q_i - q_j), over m_j
+};
+// 1 / ((r^2 + eta^2)(rho_i + rho_j)): 1 / (r^2 + eta^2) and 1 / mean(rho) from one division
+template <int DIM, class V, class Site>
+inline V pair_inverse(const Site &si, const Site &sj, double eta2)
+{
+  V rsq = (si.x[0] - sj.x[0]) * (si.x[0] - sj.x[0]);
+  for (int a = 1; a < DIM; a++) rsq += (si.x[a] - sj.x[a]) * (si.x[a] - sj.x[a]);
+  return 1.0 / ((rsq + eta2) * (si.rho + sj.rho));
+}
+
+template <int DIM, class V, class Site, class Constants>
+inline PairCore<DIM, V> pair_core(const Site &si, const Site &sj, V wf, V inv_product,
+                                  const Constants &k)
+{
+  PairCore<DIM, V> p;
+  V gw[DIM], vij[DIM];
+  for (int a = 0; a < DIM; a++) {
+    p.del[a] = si.x[a] - sj.x[a];
+    gw[a] = p.del[a] * wf;
+    vij[a] = si.v[a] - sj.v[a];
+  }
+  // sums start from their first term, not from 0.0 (x + 0.0 is not free in IEEE)
+  V rsq = p.del[0] * p.del[0], vr = vij[0] * p.del[0];
+  for (int a = 1; a < DIM; a++) {
+    rsq += p.del[a] * p.del[a];
+    vr += vij[a] * p.del[a];
+  }
+  const V r2_eta = rsq + k.eta2, rho_sum = si.rho + sj.rho;
+  const V inv_r2 = inv_product * rho_sum;
+  const V inv_mean_rho = 2.0 * r2_eta * inv_product;
+
+  // Monaghan artificial viscosity for approaching pairs, without a branch (vr < 0 is
+  // unpredictable): for vr >= 0, mu = 0 and Pi_ij = +0, as the zero it replaces
+  const V mu = k.h * lane_min(vr, V{}) * inv_r2;
+  const V c_ij = 0.5 * (si.c + sj.c);
+  const V pi_ij = (-k.alpha * c_ij * mu + k.beta * mu * mu) * inv_mean_rho;
+
+  // S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, t = S . grad_i W_ij
+  V t[DIM];
+  pair_traction<DIM>(si.sigma_rho2, sj.sigma_rho2, pi_ij, gw, t);
+  const V mm = si.m * sj.m;
+  for (int a = 0; a < DIM; a++) p.f[a] = mm * t[a];
+  p.vgw = vij[0] * gw[0];
+  p.work = vij[0] * t[0];
+  for (int a = 1; a < DIM; a++) {
+    p.vgw += vij[a] * gw[a];
+    p.work += vij[a] * t[a];
+  }
+  // work on the mean flow that becomes granular heat: all of it but that of the packing
+  // pressure, which is elastic (stored as e_el(rho) = int p_fr / rho^2 drho)
+  p.work += (si.p_fr_rho2 + sj.p_fr_rho2) * p.vgw;
+
+  // conduction (Cleary & Monaghan 1999; sdph_conduction.h): r_ij . grad_i W_ij = rsq wf
+  p.conduction = rsq * wf * inv_r2 * si.inv_rho * sj.inv_rho;
+  p.q_theta = p.conduction * sdph::arithmetic_pair_conductivity(si.k_theta, sj.k_theta) *
+      (si.theta - sj.theta);
+  return p;
 }
 
 // alpha_max of a material against the settings: the g0 cap alpha_max - packing/gap above
@@ -698,16 +793,37 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
     // keep gradv[i] there itself
     double gi[DIM * DIM];
     for (int k = 0; k < DIM * DIM; k++) gi[k] = 0.0;
-    for (int jj = 0; jj < jnum; jj++, k_pair++) {
+    // the kernel factors of i's pairs first, kept for the force pass (same list, same
+    // order): in a loop of their own the square roots and divisions do not wait on each
+    // other's pair sums
+    double *wfi = factor + k_pair;
+    int jj = 0;
+#ifdef SDPH_LANES
+    for (; jj + 1 < jnum; jj += 2) {    // two at a time
+      const double *x0 = x[jlist[jj] & NEIGHMASK], *x1 = x[jlist[jj + 1] & NEIGHMASK];
+      Lanes d = Lanes{xi[0], xi[0]} - Lanes{x0[0], x1[0]};
+      Lanes rsq = d * d;
+      for (int a = 1; a < DIM; a++) {
+        d = Lanes{xi[a], xi[a]} - Lanes{x0[a], x1[a]};
+        rsq += d * d;
+      }
+      const Lanes wf = rsq < cutsq_all ? kernel_factor(rsq) : Lanes{};
+      std::memcpy(wfi + jj, &wf, sizeof wf);
+    }
+#endif
+    for (; jj < jnum; jj++) {
+      const double *xj = x[jlist[jj] & NEIGHMASK];
+      double rsq = (xi[0] - xj[0]) * (xi[0] - xj[0]);
+      for (int a = 1; a < DIM; a++) rsq += (xi[a] - xj[a]) * (xi[a] - xj[a]);
+      wfi[jj] = rsq < cutsq_all ? kernel_factor(rsq) : 0.0;
+    }
+    k_pair += jnum;
+    for (int jj = 0; jj < jnum; jj++) {
+      const double wf = wfi[jj];
+      if (wf == 0.0) continue;
       const int j = jlist[jj] & NEIGHMASK;
       double del[DIM];
       for (int a = 0; a < DIM; a++) del[a] = xi[a] - x[j][a];
-      double rsq = del[0] * del[0];
-      for (int a = 1; a < DIM; a++) rsq += del[a] * del[a];
-      // the kernel factor is kept for the force pass (same list, same order)
-      const double wf = rsq < cutsq_all ? kernel_factor(rsq) : 0.0;
-      factor[k_pair] = wf;
-      if (wf == 0.0) continue;
       double dv[DIM];
       for (int a = 0; a < DIM; a++) dv[a] = vest[j][a] - vi[a];
       // grad_i W_ij = del wf; the j side has (v_i - v_j) (x) grad_j W_ji = dv (x) del wf too
@@ -875,56 +991,71 @@ PairSDPHKTGF::PairTerms<DIM> PairSDPHKTGF::pair_terms(const ForceSite<DIM> &si, 
                                                       const ForceSite<DIM> &sj, const HeatSite *hj,
                                                       double wf, const PairConstants &k)
 {
+  const double inv_product = pair_inverse<DIM, double>(si, sj, k.eta2);
+  const PairCore<DIM, double> core = pair_core<DIM>(si, sj, wf, inv_product, k);
   PairTerms<DIM> p;
-  double gw[DIM], vij[DIM];
   for (int a = 0; a < DIM; a++) {
-    p.del[a] = si.x[a] - sj.x[a];
-    gw[a] = p.del[a] * wf;
-    vij[a] = si.v[a] - sj.v[a];
+    p.del[a] = core.del[a];
+    p.f[a] = core.f[a];
   }
-  // sums start from their first term, not from 0.0 (x + 0.0 is not free in IEEE)
-  double rsq = p.del[0] * p.del[0], vr = vij[0] * p.del[0];
-  for (int a = 1; a < DIM; a++) {
-    rsq += p.del[a] * p.del[a];
-    vr += vij[a] * p.del[a];
-  }
-  // 1 / (r^2 + eta^2) and 1 / mean(rho) from one division
-  const double r2_eta = rsq + k.eta2, rho_sum = si.rho + sj.rho;
-  const double inv_product = 1.0 / (r2_eta * rho_sum);
-  const double inv_r2 = inv_product * rho_sum;
-  const double inv_mean_rho = 2.0 * r2_eta * inv_product;
-
-  // Monaghan artificial viscosity for approaching pairs, without a branch (vr < 0 is
-  // unpredictable): for vr >= 0, mu = 0 and Pi_ij = +0, as the zero it replaces
-  const double mu = k.h * std::min(vr, 0.0) * inv_r2;
-  const double c_ij = 0.5 * (si.c + sj.c);
-  const double pi_ij = (-k.alpha * c_ij * mu + k.beta * mu * mu) * inv_mean_rho;
-
-  // S = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, t = S . grad_i W_ij
-  double t[DIM];
-  pair_traction<DIM>(si.sigma_rho2, sj.sigma_rho2, pi_ij, gw, t);
-  const double mm = si.m * sj.m;
-  for (int a = 0; a < DIM; a++) p.f[a] = mm * t[a];
-  p.vgw = vij[0] * gw[0];
-  p.work = vij[0] * t[0];
-  for (int a = 1; a < DIM; a++) {
-    p.vgw += vij[a] * gw[a];
-    p.work += vij[a] * t[a];
-  }
-  // work on the mean flow that becomes granular heat: all of it but that of the packing
-  // pressure, which is elastic (stored as e_el(rho) = int p_fr / rho^2 drho)
-  p.work += (si.p_fr_rho2 + sj.p_fr_rho2) * p.vgw;
-
-  // conduction (Cleary & Monaghan 1999; sdph_conduction.h): r_ij . grad_i W_ij = rsq wf
-  const double cond = rsq * wf * inv_r2 * si.inv_rho * sj.inv_rho;
-  p.q_theta =
-      cond * sdph::arithmetic_pair_conductivity(si.k_theta, sj.k_theta) * (si.theta - sj.theta);
+  p.vgw = core.vgw;
+  p.work = core.work;
+  p.q_theta = core.q_theta;
+  const double cond = core.conduction;
   p.q_heat = 0.0;
   if constexpr (HEAT)
     p.q_heat = cond * sdph::harmonic_pair_conductivity(hi->k, hj->k) * (hi->temp - hj->temp);
   return p;
 }
 
+#ifdef SDPH_LANES
+// i's pairs of the force pass two at a time: its neighbours in the support (wf from the
+// velocity-gradient pass != 0) listed first, their divisions done back to back (in the pair
+// loop each would stall its pair), then the pair terms of two in the two lanes, handed to
+// `add` one pair after the other in the list's order.  Inlined: out of line, i's sums that
+// `add` holds by reference would go through memory at every pair (6 % slower)
+template <int DIM, class Add>
+__attribute__((always_inline)) inline void PairSDPHKTGF::pairs_in_lanes(const ForceSite<DIM> &si, const int *jlist, int jnum,
+                                  const double *factor, const ForceSite<DIM> *site,
+                                  const PairConstants &constants, Add &add)
+{
+  int *js = support_j.data();
+  double *ws = support_wf.data(), *inverse = support_inverse.data();
+  int n = 0;
+  for (int jj = 0; jj < jnum; jj++) {    // without a branch: unpredictable
+    js[n] = jlist[jj] & NEIGHMASK;
+    ws[n] = factor[jj];
+    n += ws[n] != 0.0;
+  }
+  const SiteLanes<DIM> li = site_lanes<DIM>(si, si);
+  for (int m = 0; m + 1 < n; m += 2) {
+    const Lanes v =
+        pair_inverse<DIM, Lanes>(li, site_lanes<DIM>(site[js[m]], site[js[m + 1]]), constants.eta2);
+    std::memcpy(inverse + m, &v, sizeof v);
+  }
+  int m = 0;
+  for (; m + 1 < n; m += 2) {
+    const int j0 = js[m], j1 = js[m + 1];
+    const PairCore<DIM, Lanes> p =
+        pair_core<DIM>(li, site_lanes<DIM>(site[j0], site[j1]), Lanes{ws[m], ws[m + 1]},
+                       Lanes{inverse[m], inverse[m + 1]}, constants);
+    for (int lane = 0; lane < 2; lane++) {
+      double fij[DIM];
+      for (int a = 0; a < DIM; a++) fij[a] = p.f[a][lane];
+      add(lane ? j1 : j0, fij, p.vgw[lane], p.work[lane], p.q_theta[lane], 0.0);
+    }
+  }
+  if (m < n) {
+    const double inv_product = pair_inverse<DIM, double>(si, site[js[m]], constants.eta2);
+    const PairCore<DIM, double> p = pair_core<DIM>(si, site[js[m]], ws[m], inv_product, constants);
+    add(js[m], p.f, p.vgw, p.work, p.q_theta, 0.0);
+  }
+}
+#endif
+
+// The pairs of i with its neighbours in the support (wf != 0), in the list's order.  Without
+// heat fluxes and tally, two pairs at a time (pairs_in_lanes): the sums are formed pair by
+// pair as one at a time would, so they are the same bits.
 template <int DIM, bool HEAT, bool WORK, bool TALLY>
 void PairSDPHKTGF::force_pass_loop(int newton_pair)
 {
@@ -946,6 +1077,18 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
+#ifdef SDPH_LANES
+  constexpr bool lanes = !HEAT && !TALLY;
+#else
+  constexpr bool lanes = false;
+#endif
+  if constexpr (lanes) {
+    int max_jnum = 0;
+    for (int ii = 0; ii < inum; ii++) max_jnum = std::max(max_jnum, numneigh[ilist[ii]]);
+    support_j.resize(max_jnum);
+    support_wf.resize(max_jnum);
+    support_inverse.resize(max_jnum);
+  }
   size_t k_pair = 0;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -959,30 +1102,40 @@ void PairSDPHKTGF::force_pass_loop(int newton_pair)
     // i's sums in registers (the sums of j are written in between)
     double fi[DIM], drhoi = 0.0, dthetai = 0.0, dtempi = 0.0;
     for (int a = 0; a < DIM; a++) fi[a] = 0.0;
-    for (int jj = 0; jj < jnum; jj++, k_pair++) {
-      const double wf = factor[k_pair];    // from the velocity-gradient pass
-      if (wf == 0.0) continue;
-      const int j = jlist[jj] & NEIGHMASK;
-      const HeatSite *hj = HEAT ? &heat_site[j] : nullptr;
-      const PairTerms<DIM> p = pair_terms<DIM, HEAT>(si, hi, site[j], hj, wf, constants);
+    // the pair's terms summed on i, and on j with the opposite sign
+    auto add = [&](int j, const double *fij, double vgw, double work, double q_theta,
+                   double q_heat) {
       const double mj = site[j].m;
-      for (int a = 0; a < DIM; a++) fi[a] += p.f[a];
-      drhoi += mj * p.vgw;
-      if constexpr (WORK) dthetai -= mj * p.work * third;
-      dthetai += 2.0 / 3.0 * mj * p.q_theta;
-      if constexpr (HEAT) dtempi += mj * p.q_heat * inv_ci;
+      for (int a = 0; a < DIM; a++) fi[a] += fij[a];
+      drhoi += mj * vgw;
+      if constexpr (WORK) dthetai -= mj * work * third;
+      dthetai += 2.0 / 3.0 * mj * q_theta;
+      if constexpr (HEAT) dtempi += mj * q_heat * inv_ci;
       if (newton_pair || j < nlocal) {
         ForceSums<DIM> &sum = sums[j];
-        for (int a = 0; a < DIM; a++) sum.f[a] -= p.f[a];
-        sum.drho += mi * p.vgw;
-        if constexpr (WORK) sum.dtheta -= mi * p.work * third;
-        sum.dtheta -= 2.0 / 3.0 * mi * p.q_theta;
-        if constexpr (HEAT) sum.dtemp -= mi * p.q_heat * hj->inv_c;
+        for (int a = 0; a < DIM; a++) sum.f[a] -= fij[a];
+        sum.drho += mi * vgw;
+        if constexpr (WORK) sum.dtheta -= mi * work * third;
+        sum.dtheta -= 2.0 / 3.0 * mi * q_theta;
+        if constexpr (HEAT) sum.dtemp -= mi * q_heat * heat_site[j].inv_c;
       }
-      if constexpr (TALLY)
-        ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, p.f[0], p.f[1],
-                     DIM == 3 ? p.f[DIM - 1] : 0.0, p.del[0], p.del[1],
-                     DIM == 3 ? p.del[DIM - 1] : 0.0);    // z: 0 in 2-D
+    };
+    if constexpr (lanes) {
+      pairs_in_lanes<DIM>(si, jlist, jnum, factor + k_pair, site, constants, add);
+      k_pair += jnum;
+    } else {
+      for (int jj = 0; jj < jnum; jj++, k_pair++) {
+        const double wf = factor[k_pair];    // from the velocity-gradient pass
+        if (wf == 0.0) continue;
+        const int j = jlist[jj] & NEIGHMASK;
+        const HeatSite *hj = HEAT ? &heat_site[j] : nullptr;
+        const PairTerms<DIM> p = pair_terms<DIM, HEAT>(si, hi, site[j], hj, wf, constants);
+        add(j, p.f, p.vgw, p.work, p.q_theta, p.q_heat);
+        if constexpr (TALLY)
+          ev_tally_xyz(i, j, nlocal, newton_pair, 0.0, 0.0, p.f[0], p.f[1],
+                       DIM == 3 ? p.f[DIM - 1] : 0.0, p.del[0], p.del[1],
+                       DIM == 3 ? p.del[DIM - 1] : 0.0);    // z: 0 in 2-D
+      }
     }
     ForceSums<DIM> &sum = sums[i];
     for (int a = 0; a < DIM; a++) sum.f[a] += fi[a];

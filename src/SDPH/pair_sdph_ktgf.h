@@ -103,6 +103,9 @@ class PairSDPHKTGF : public Pair {
   double *packing_rho2;               // p_fr / rho^2: its work is elastic, not granular heat
   std::vector<double> pair_factor;    // (1/r) dW/dr of each listed pair, pass 1 -> pass 3
   std::vector<double> sin_friction;         // sin(friction angle) per type, for the stress pass
+  std::vector<int> support_j;               // force pass: i's neighbours with wf != 0
+  std::vector<double> support_wf;           // and their kernel factors
+  std::vector<double> support_inverse;      // and 1 / ((r^2 + eta^2)(rho_i + rho_j))
 
   std::vector<double> particle_volume;    // m / rho (local + ghost), for the gradient pass
   // What the force pass reads and sums of a neighbour, packed per particle (local + ghost): a
@@ -170,6 +173,9 @@ class PairSDPHKTGF : public Pair {
   template <int DIM> void force_pass(int newton_pair);
   template <int DIM, bool HEAT, bool WORK, bool TALLY> void force_pass_loop(int newton_pair);
   template <int DIM, bool HEAT> void gather_force_data(int nsum);
+  template <int DIM, class Add>
+  void pairs_in_lanes(const ForceSite<DIM> &si, const int *jlist, int jnum, const double *factor,
+                      const ForceSite<DIM> *site, const PairConstants &constants, Add &add);
   void check_time_step(double, double, double);
 
   // mirror boundaries (sdph_mirror.h): the planes, and the force their images exert on this

@@ -17,8 +17,9 @@ inline double harmonic_pair_conductivity(double k_i, double k_j)
 
 // Granular temperature: K_ij = k_i + k_j, twice the arithmetic mean.  k_Theta ~ sqrt(Theta)
 // vanishes at a particle at rest, where the harmonic mean would be 0 too: fluctuation energy
-// could never diffuse into a quiescent region (PHYSICS.md section 2).
-inline double arithmetic_pair_conductivity(double k_i, double k_j)
+// could never diffuse into a quiescent region (PHYSICS.md section 2).  V: a double, or the
+// pair sdph/ktgf's two-pair Lanes.
+template <class V> inline V arithmetic_pair_conductivity(V k_i, V k_j)
 {
   return k_i + k_j;
 }

@@ -2,6 +2,8 @@
 // as an option, the Wendland C2 kernel (Wendland 1995, Dehnen & Aly 2012); LAMMPS-free.
 #pragma once
 
+#include "sdph_lanes.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -51,23 +53,26 @@ template <Kernel K> class GradientFactor {
   {
   }
 
-  // rsq = r^2; zero for r >= 2h
-  double operator()(double rsq) const
+  // rsq = r^2; zero for r >= 2h.  V: a double, or Lanes (sdph_lanes.h) for two pairs
+  template <class V> V operator()(V rsq) const
   {
-    const double q = std::sqrt(rsq) * inv_h;
+    const V q = lane_sqrt(rsq) * inv_h;
     if constexpr (K == Kernel::WendlandC2) {
       // -5 a_D / h^2 (1 - q/2)^3, the clamp makes it 0 beyond the support without a branch
-      const double s = std::max(1.0 - 0.5 * q, 0.0);
+      const V one_less = 1.0 - 0.5 * q;
+      const V s = one_less < 0.0 ? V{} : one_less;    // std::max(1 - q/2, 0.0)
       return coefficient * s * s * s;
+    } else {
+      // sigma_D / h^2 {-3 + 9/4 q  (q < 1);  -3/4 (2 - q)^2 / q  (1 <= q < 2)}, both
+      // branches evaluated and one selected: which one a neighbour needs is unpredictable,
+      // and a missed branch costs more than the division (the unused -inf at q = 0 is
+      // discarded); the clamp gives (-)0 beyond the support
+      const V inner = coefficient * (-3.0 + 2.25 * q);
+      const V two_less = 2.0 - q;
+      const V s = two_less < 0.0 ? V{} : two_less;    // std::max(2 - q, 0.0)
+      const V outer = -coefficient * 0.75 * s * s / q;
+      return q < 1.0 ? inner : outer;
     }
-    // sigma_D / h^2 {-3 + 9/4 q  (q < 1);  -3/4 (2 - q)^2 / q  (1 <= q < 2)}, both branches
-    // evaluated and one selected: which one a neighbour needs is unpredictable, and a missed
-    // branch costs more than the division (the unused -inf at q = 0 is discarded); the clamp
-    // gives (-)0 beyond the support
-    const double inner = coefficient * (-3.0 + 2.25 * q);
-    const double s = std::max(2.0 - q, 0.0);
-    const double outer = -coefficient * 0.75 * s * s / q;
-    return q < 1.0 ? inner : outer;
   }
 
  private:

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 using namespace sdph;
 
@@ -117,3 +119,35 @@ TEST(Kernel, HoistedGradientFactorMatches)
   EXPECT_EQ(wendland2(4.0 * h * h * (1 + 1e-12)), 0.0);
   EXPECT_EQ(cubic3(4.0 * h * h * (1 + 1e-12)), 0.0);
 }
+
+#ifdef SDPH_LANES
+// the two-pair form of the pair loops (sdph_lanes.h) gives each lane the scalar's bits
+TEST(Kernel, GradientFactorInLanesIsTheScalarBitForBit)
+{
+  const double h = 8.55e-3;
+  const GradientFactor<Kernel::WendlandC2> wendland(h, 2);
+  const GradientFactor<Kernel::CubicSpline> cubic(h, 3);
+  int compared = 0;
+  for (int k = 0; k <= 60; k++) {
+    // q from 0 to 2.4 in uneven steps, both lanes different, q = 1 and 2 included
+    const double q0 = 0.04 * k, q1 = 2.4 - 0.037 * k;
+    const double rsq0 = q0 * h * q0 * h, rsq1 = q1 * h * q1 * h;
+    for (int which = 0; which < 2; which++) {
+      const Lanes lanes = which ? cubic(Lanes{rsq0, rsq1}) : wendland(Lanes{rsq0, rsq1});
+      const double scalar0 = which ? cubic(rsq0) : wendland(rsq0);
+      const double scalar1 = which ? cubic(rsq1) : wendland(rsq1);
+      // q = 0: the cubic's unused outer branch is -inf, the selected one finite
+      EXPECT_EQ(std::memcmp(&lanes[0], &scalar0, sizeof scalar0), 0) << "q " << q0;
+      EXPECT_EQ(std::memcmp(&lanes[1], &scalar1, sizeof scalar1), 0) << "q " << q1;
+      compared += 2;
+    }
+  }
+  EXPECT_EQ(compared, 244);
+  // std::min's choice in each lane, -0 and NaN included
+  const Lanes low = lane_min(Lanes{-0.0, 3.0}, Lanes{0.0, std::nan("")});
+  const double min0 = std::min(-0.0, 0.0), min1 = std::min(3.0, std::nan(""));
+  EXPECT_EQ(std::memcmp(&low[0], &min0, sizeof min0), 0);
+  EXPECT_EQ(std::memcmp(&low[1], &min1, sizeof min1), 0);
+  EXPECT_TRUE(std::signbit(low[0]));
+}
+#endif
