@@ -59,4 +59,7 @@ stats() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END {
   m = NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2
   printf "median %.2f (range %.2f-%.2f, %d pairs)", m, v[1], v[NR], NR }'; }
 echo "bubble res 1, 1 -> 2 ranks speed-up: wall $(stats "${walls[@]}"); loops $(stats "${loops[@]}"); Pair sections $(stats "${pairs[@]}")"
-echo "ranks_speedup: $LMP ($(git -C "$here" rev-parse --short HEAD)); runs in $OUT"
+# the checkout's commit names the binary only when it is the checkout's own build
+built_from="LMP given: not necessarily this checkout's build"
+[ "$LMP" -ef "$here/build/lmp" ] && built_from="checkout at $(git -C "$here" rev-parse --short HEAD)"
+echo "ranks_speedup: $LMP ($built_from); runs in $OUT"
