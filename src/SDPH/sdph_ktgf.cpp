@@ -194,25 +194,9 @@ double packing_pressure_derivative(double alpha, double alpha_max, const Packing
   return p * (law.exponent_n / (a - law.alpha_min) + law.exponent_p / (alpha_max - a));
 }
 
-double deviatoric_second_invariant(const double D[3][3])
-{
-  const double a = D[0][0] - D[1][1], b = D[1][1] - D[2][2], c = D[2][2] - D[0][0];
-  return (a * a + b * b + c * c) / 6.0 + D[0][1] * D[0][1] + D[1][2] * D[1][2] + D[2][0] * D[2][0];
-}
-
 double schaeffer_viscosity(double p_fr, double friction_angle, double i2d, double mu_max)
 {
   return schaeffer_viscosity_from_sine(p_fr, std::sin(friction_angle), i2d, mu_max);
-}
-
-double schaeffer_viscosity_from_sine(double p_fr, double sin_friction_angle, double i2d,
-                                     double mu_max)
-{
-  if (p_fr <= 0.0) return 0.0;
-  const double numerator = p_fr * sin_friction_angle;
-  // mu = numerator / (2 sqrt(I2D)) >= mu_max  <=>  numerator^2 >= 4 mu_max^2 I2D
-  if (numerator * numerator >= 4.0 * mu_max * mu_max * i2d) return mu_max;
-  return numerator / (2.0 * std::sqrt(i2d));
 }
 
 SolidsState evaluate_solids_state(const SolidsMaterial &material, const ClosureSettings &settings,
@@ -268,19 +252,6 @@ SolidsState evaluate_solids_state(const SolidsMaterial &material, const ClosureS
 double haff_cooling_time(double alpha, double d, double g0, double e, double theta0)
 {
   return d * sqrt_pi / (4.0 * (1.0 - e * e) * g0 * alpha * std::sqrt(theta0));
-}
-
-double sound_speed_time_step(double h, double c, double speed, double cfl)
-{
-  const double signal = c + speed;
-  if (signal <= 0.0) return std::numeric_limits<double>::infinity();
-  return cfl * h / signal;
-}
-
-double diffusion_time_step(double h, double diffusivity, double coefficient)
-{
-  if (diffusivity <= 0.0) return std::numeric_limits<double>::infinity();
-  return coefficient * h * h / diffusivity;
 }
 
 }    // namespace sdph

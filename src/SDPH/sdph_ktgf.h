@@ -7,6 +7,9 @@
 
 #include "sdph_closure_table.h"
 
+#include <cmath>
+#include <limits>
+
 namespace sdph {
 
 // ---- radial distribution function g0(alpha) at contact --------------------------------
@@ -84,13 +87,25 @@ double packing_pressure_derivative(double alpha, double alpha_max, const Packing
 
 // Second invariant of the deviatoric strain rate D (symmetric 3x3):
 //   I_2D = 1/6 [(Dxx-Dyy)^2 + (Dyy-Dzz)^2 + (Dzz-Dxx)^2] + Dxy^2 + Dyz^2 + Dzx^2.
-double deviatoric_second_invariant(const double strain_rate[3][3]);
+// Inline, as the three below: the pair calls them for every particle and step.
+inline double deviatoric_second_invariant(const double D[3][3])
+{
+  const double a = D[0][0] - D[1][1], b = D[1][1] - D[2][2], c = D[2][2] - D[0][0];
+  return (a * a + b * b + c * c) / 6.0 + D[0][1] * D[0][1] + D[1][2] * D[1][2] + D[2][0] * D[2][0];
+}
 // Schaeffer: mu_fr = p_fr sin(phi) / (2 sqrt(I_2D)), capped at mu_max        (T1-29)
 // (the cap is also the value for a bed at rest, I_2D -> 0).
 double schaeffer_viscosity(double p_fr, double friction_angle, double i2d, double mu_max);
 // The same with sin(phi) given (a pair style evaluates it once per type, not per particle).
-double schaeffer_viscosity_from_sine(double p_fr, double sin_friction_angle, double i2d,
-                                     double mu_max);
+inline double schaeffer_viscosity_from_sine(double p_fr, double sin_friction_angle, double i2d,
+                                            double mu_max)
+{
+  if (p_fr <= 0.0) return 0.0;
+  const double numerator = p_fr * sin_friction_angle;
+  // mu = numerator / (2 sqrt(I2D)) >= mu_max  <=>  numerator^2 >= 4 mu_max^2 I2D
+  if (numerator * numerator >= 4.0 * mu_max * mu_max * i2d) return mu_max;
+  return numerator / (2.0 * std::sqrt(i2d));
+}
 
 // ---- everything a particle needs, from its state --------------------------------------
 
@@ -142,7 +157,16 @@ double haff_cooling_time(double alpha, double d, double g0, double e, double the
 
 // Explicit time-step limits (PHYSICS.md section 2): sound/advection C h / (c + |v|),
 // diffusion C_d h^2 / nu for a diffusivity nu (viscosity / rho, conductivity / capacity).
-double sound_speed_time_step(double h, double c, double speed, double cfl);
-double diffusion_time_step(double h, double diffusivity, double coefficient);
+inline double sound_speed_time_step(double h, double c, double speed, double cfl)
+{
+  const double signal = c + speed;
+  if (signal <= 0.0) return std::numeric_limits<double>::infinity();
+  return cfl * h / signal;
+}
+inline double diffusion_time_step(double h, double diffusivity, double coefficient)
+{
+  if (diffusivity <= 0.0) return std::numeric_limits<double>::infinity();
+  return coefficient * h * h / diffusivity;
+}
 
 }    // namespace sdph
