@@ -148,7 +148,9 @@ template <int DIM, class Site> inline SiteLanes<DIM> site_lanes(const Site &s0, 
 // operations in the same order in each lane, so the same bits)
 template <int DIM, class V> struct PairCore {
   V del[DIM], f[DIM], vgw, work, q_theta;
-  V conduction;    // m_j's factor of the conduction sums but K_ij (q_i - q_j), over m_j
+  // the conduction sums' pair factor (r_ij . grad_i W_ij) / ((r^2 + eta^2) rho_i rho_j), which
+  // m_j K_ij (q_i - q_j) multiplies (q = Theta here; T in pair_terms' heat flux)
+  V conduction;
 };
 // 1 / ((r^2 + eta^2)(rho_i + rho_j)): 1 / (r^2 + eta^2) and 1 / mean(rho) from one division
 template <int DIM, class V, class Site>
@@ -159,6 +161,7 @@ inline V pair_inverse(const Site &si, const Site &sj, double eta2)
   return 1.0 / ((rsq + eta2) * (si.rho + sj.rho));
 }
 
+// wf: the kernel factor of the velocity-gradient pass; inv_product: pair_inverse's
 template <int DIM, class V, class Site, class Constants>
 inline PairCore<DIM, V> pair_core(const Site &si, const Site &sj, V wf, V inv_product,
                                   const Constants &k)
