@@ -183,6 +183,36 @@ TEST(PairSDPHKTGF, NewtonOnAndOffGiveTheSameTrajectories)
             << "\n";
 }
 
+// The force pass takes two pairs at a time (sdph_lanes.h) except on the steps that tally
+// energy and virial, which go pair by pair: the same bed run with pe and press at every
+// step and at none gives the same bits, in 2-D and 3-D (heat no: the heat fluxes also go
+// pair by pair).
+TEST(PairSDPHKTGF, TwoPairsAtATimeGiveThePairByPairBits)
+{
+  const std::vector<std::string> fields = {"x", "y", "z", "vx", "vy", "vz", "rho", "theta"};
+  int compared = 0;
+  for (int dimension : {2, 3}) {
+    std::map<long, std::vector<double>> result[2];
+    for (int tally = 0; tally < 2; tally++) {
+      auto lmp = make_lammps();
+      std::string input = mixed_bed(dimension, true);
+      const std::string style = "pair_style sdph/ktgf 0.00684\n";
+      input.replace(input.find(style), style.size(), "pair_style sdph/ktgf 0.00684 heat no\n");
+      commands(lmp.get(), input);
+      commands(lmp.get(),
+               tally ? "thermo_style custom step pe press\nthermo 1\nrun 60"
+                     : "thermo_style custom step\nthermo 60\nrun 60");
+      result[tally] = gather_atoms(lmp.get(), fields);
+    }
+    ASSERT_EQ(result[0].size(), dimension == 2 ? 64u : 125u);
+    for (const auto &[id, a] : result[0])
+      for (size_t k = 0; k < a.size(); k++, compared++)
+        EXPECT_EQ(a[k], result[1].at(id)[k])
+            << "dimension " << dimension << ", atom " << id << " " << fields[k];
+  }
+  EXPECT_EQ(compared, 8 * (64 + 125));
+}
+
 // Haff's law: a uniform bed at rest with Theta0 cools as Theta0 / (1 + t/tau)^2,
 // tau = d sqrt(pi) / (4 (1 - e^2) g0 alpha sqrt(Theta0)); within 2e-4 over 5 tau, for both
 // radial distribution functions (fix sdph integrates the rates to second order: measured
