@@ -57,9 +57,14 @@ set_property(TARGET lmp PROPERTY SOURCES ${SDPH_LMP_MAIN})
 option(SDPH_SANITIZE "Build SDPH's sources and the tests with -fsanitize=address,undefined" OFF)
 # -fno-math-errno: std::sqrt is the bare instruction, without the branch to the library call
 # that would set errno for a negative argument (nothing here reads errno after a math
-# function); the results are the same bits, the pair 1-2 % faster (bench/README.md)
+# function); the results are the same bits, the pair 1-2 % faster (bench/README.md).
+# -ffp-contract=off: no a * b + c fused where the target has FMA (GCC fuses by default in
+# its GNU modes, on aarch64 or with -march=native), so that the pair's two-pairs-at-a-time
+# loops (sdph_lanes.h) give the pair-by-pair loops' bits by rule, not by the compiler fusing
+# both alike (GCC 12 with -march=native did, in the kernel test); a no-op on baseline
+# x86-64, which has no FMA (lmp byte-identical with and without it)
 set(SDPH_WARNINGS "-Wall;-Wextra;-Werror")
-set(SDPH_MATH_FLAGS "-fno-math-errno")
+set(SDPH_MATH_FLAGS "-fno-math-errno;-ffp-contract=off")
 set(SDPH_SANITIZE_FLAGS "")
 if(SDPH_SANITIZE)
   set(SDPH_SANITIZE_FLAGS
