@@ -143,7 +143,7 @@ template <int DIM, class Site> inline SiteLanes<DIM> site_lanes(const Site &s0, 
 }
 #endif
 
-// The terms of a pair but its heat flux (PairSDPHKTGF::pair_terms), from i's and j's records:
+// The terms of a pair but its heat flux (pair_terms below), from i's and j's records:
 // ForceSite with V = double, or SiteLanes with V = Lanes for two pairs at once (the same
 // operations in the same order in each lane, so the same bits)
 template <int DIM, class V> struct PairCore {
@@ -208,6 +208,28 @@ inline PairCore<DIM, V> pair_core(const Site &si, const Site &sj, V wf, V inv_pr
   p.conduction = rsq * wf * inv_r2 * si.inv_rho * sj.inv_rho;
   p.q_theta = p.conduction * sdph::arithmetic_pair_conductivity(si.k_theta, sj.k_theta) *
       (si.theta - sj.theta);
+  return p;
+}
+
+// What one pair gives, from i's record and j's (a neighbour, or the mirror image of one):
+// x_i - x_j, m_i m_j S . grad_i W_ij, v_ij . grad_i W_ij, the stress work v_ij . S . grad_i
+// W_ij less the packing pressure's, and the Theta and heat fluxes (force_pass_loop sums them
+// on both particles, mirror_force_pass on i only).  Pair by pair: the heat sites hi, hj are
+// read with HEAT only.
+template <int DIM> struct PairTerms : PairCore<DIM, double> {
+  double q_heat;
+};
+template <int DIM, bool HEAT, class Site, class HeatSite, class Constants>
+inline PairTerms<DIM> pair_terms(const Site &si, const HeatSite *hi, const Site &sj,
+                                 const HeatSite *hj, double wf, const Constants &k)
+{
+  PairTerms<DIM> p;
+  static_cast<PairCore<DIM, double> &>(p) =
+      pair_core<DIM>(si, sj, wf, pair_inverse<DIM, double>(si, sj, k.eta2), k);
+  p.q_heat = 0.0;
+  if constexpr (HEAT)
+    p.q_heat =
+        p.conduction * sdph::harmonic_pair_conductivity(hi->k, hj->k) * (hi->temp - hj->temp);
   return p;
 }
 
@@ -989,28 +1011,6 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
   });
 }
 
-template <int DIM, bool HEAT>
-PairSDPHKTGF::PairTerms<DIM> PairSDPHKTGF::pair_terms(const ForceSite<DIM> &si, const HeatSite *hi,
-                                                      const ForceSite<DIM> &sj, const HeatSite *hj,
-                                                      double wf, const PairConstants &k)
-{
-  const double inv_product = pair_inverse<DIM, double>(si, sj, k.eta2);
-  const PairCore<DIM, double> core = pair_core<DIM>(si, sj, wf, inv_product, k);
-  PairTerms<DIM> p;
-  for (int a = 0; a < DIM; a++) {
-    p.del[a] = core.del[a];
-    p.f[a] = core.f[a];
-  }
-  p.vgw = core.vgw;
-  p.work = core.work;
-  p.q_theta = core.q_theta;
-  const double cond = core.conduction;
-  p.q_heat = 0.0;
-  if constexpr (HEAT)
-    p.q_heat = cond * sdph::harmonic_pair_conductivity(hi->k, hj->k) * (hi->temp - hj->temp);
-  return p;
-}
-
 #ifdef SDPH_LANES
 // i's pairs of the force pass two at a time: its neighbours in the support (wf from the
 // velocity-gradient pass != 0) listed first, their divisions done back to back (in the pair
@@ -1018,9 +1018,10 @@ PairSDPHKTGF::PairTerms<DIM> PairSDPHKTGF::pair_terms(const ForceSite<DIM> &si, 
 // `add` one pair after the other in the list's order.  Inlined: out of line, i's sums that
 // `add` holds by reference would go through memory at every pair (6 % slower)
 template <int DIM, class Add>
-__attribute__((always_inline)) inline void PairSDPHKTGF::pairs_in_lanes(const ForceSite<DIM> &si, const int *jlist, int jnum,
-                                  const double *factor, const ForceSite<DIM> *site,
-                                  const PairConstants &constants, Add &add)
+__attribute__((always_inline)) inline void
+PairSDPHKTGF::pairs_in_lanes(const ForceSite<DIM> &si, const int *jlist, int jnum,
+                             const double *factor, const ForceSite<DIM> *site,
+                             const PairConstants &constants, Add &add)
 {
   int *js = support_j.data();
   double *ws = support_wf.data(), *inverse = support_inverse.data();

@@ -124,21 +124,11 @@ class PairSDPHKTGF : public Pair {
   template <int DIM> struct alignas(64) ForceSums {
     double f[DIM], drho, dtheta, dtemp;
   };
-  // What one pair gives, from i's record and j's (a neighbour, or the mirror image of one):
-  // x_i - x_j, m_i m_j S . grad_i W_ij, v_ij . grad_i W_ij, the stress work v_ij . S . grad_i
-  // W_ij less the packing pressure's, and the Theta and heat fluxes (pair_terms;
-  // force_pass_loop sums them on both particles, mirror_force_pass on i only)
-  template <int DIM> struct PairTerms {
-    double del[DIM], f[DIM], vgw, work, q_theta, q_heat;
-  };
+  // what a pair's terms (pair_terms in the .cpp) are computed with
   struct PairConstants {
     double alpha, beta, h, eta2;    // artificial viscosity, smoothing length, 0.01 h^2
   };
   PairConstants pair_constants() const { return {av_alpha, av_beta, h, 0.01 * h * h}; }
-  template <int DIM, bool HEAT>
-  static PairTerms<DIM> pair_terms(const ForceSite<DIM> &si, const HeatSite *hi,
-                                   const ForceSite<DIM> &sj, const HeatSite *hj, double wf,
-                                   const PairConstants &k);
   template <int DIM> struct PassBuffers {
     std::vector<ForceSite<DIM>> force_sites;
     std::vector<HeatSite> heat_sites;
