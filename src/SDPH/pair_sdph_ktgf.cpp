@@ -871,102 +871,198 @@ template <int DIM, sdph::Kernel KERNEL> void PairSDPHKTGF::velocity_gradient_pas
    pass 2: closures, stress and local rates of each owned particle
 ------------------------------------------------------------------------- */
 
+// What the stress pass gives a particle: with V = double, or with V = Lanes for two particles
+// of one material at once (each lane the scalar's operations in the same order)
+template <class V> struct PairSDPHKTGF::ParticleStress {
+  V sigma[6];          // sigma = -p I + tau (T1-6)
+  V stress_rho2[6];    // sigma / rho^2
+  V sound_speed, conductivity, heat_conductivity, pressure, packing_rho2, dissipation;
+  V dtheta_loss;    // (2/3) gamma_Theta / rho
+  V speed, dt_sound, dt_diffusion;
+};
+
+namespace {
+struct StressConstants {
+  double h, cfl, diffusion_number, sin_friction;
+  bool heat;
+};
+
+template <class Stress, class V>
+inline Stress particle_stress(const sdph::SolidsMaterial &m, const sdph::ClosureSettings &closures,
+                              const StressConstants &k, V rho, V theta, V dmean, const V G[9],
+                              const V v[3])
+{
+  const sdph::SolidsStateOf<V> s = sdph::evaluate_solids_state_of(m, closures, rho, theta, dmean);
+  Stress p;
+  V D[3][3];
+  for (int a = 0; a < 3; a++)
+    for (int b = 0; b < 3; b++) D[a][b] = 0.5 * (G[3 * a + b] + G[3 * b + a]);
+  const V divv = G[0] + G[4] + G[8];
+
+  // Schaeffer frictional viscosity on the packing pressure (PHYSICS.md 3, T1-29)
+  V mu_fr{};
+  if (closures.friction)
+    mu_fr = sdph::lane_select(s.packing_pressure > 0.0,
+                              sdph::schaeffer_viscosity_from_sine(
+                                  s.packing_pressure, k.sin_friction,
+                                  sdph::deviatoric_second_invariant(D), closures.mu_fr_max),
+                              V{});
+  const V mu = s.shear_viscosity + mu_fr;
+
+  // sigma = -p I + alpha mu (grad v + grad v^T) + alpha (lambda - 2/3 mu) div v I  (T1-6)
+  const V shear = 2.0 * s.alpha * mu;
+  const V normal = -s.pressure + s.alpha * (s.bulk_viscosity - 2.0 / 3.0 * mu) * divv;
+  p.sigma[XX] = normal + shear * D[0][0];
+  p.sigma[YY] = normal + shear * D[1][1];
+  p.sigma[ZZ] = normal + shear * D[2][2];
+  p.sigma[XY] = shear * D[0][1];
+  p.sigma[XZ] = shear * D[0][2];
+  p.sigma[YZ] = shear * D[1][2];
+  // the force pass needs sigma / rho^2 and p_fr / rho^2: scaled once per particle here
+  // instead of once per pair there
+  const V inv_rho2 = 1.0 / (rho * rho);
+  for (int c = 0; c < 6; c++) p.stress_rho2[c] = p.sigma[c] * inv_rho2;
+  p.sound_speed = sdph::lane_sqrt(sdph::lane_max(s.sound_speed2, V{}));
+  p.conductivity = s.conductivity;
+  p.heat_conductivity = k.heat ? s.alpha * m.conductivity : V{};
+  p.pressure = s.pressure;
+  p.packing_rho2 = s.packing_pressure * inv_rho2;
+  p.dissipation = s.dissipation;
+  // collisional dissipation: (3/2) rho dTheta/dt = ... - gamma  (T1-21, T1-23)
+  p.dtheta_loss = 2.0 / 3.0 * s.dissipation / rho;
+
+  // explicit limits: sound + advection, viscous, Theta and heat diffusion (PHYSICS.md 2)
+  p.speed = sdph::lane_sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  p.dt_sound = sdph::sound_speed_time_step(k.h, p.sound_speed, p.speed, k.cfl);
+  const V nu = s.alpha * (mu + s.bulk_viscosity) / rho;
+  const V theta_diffusivity = s.conductivity / (1.5 * rho);
+  const V heat_diffusivity = p.heat_conductivity / (rho * m.heat_capacity);
+  // std::max({nu, theta, heat}): the first of the largest
+  const V diffusivity = sdph::lane_max(sdph::lane_max(nu, theta_diffusivity), heat_diffusivity);
+  p.dt_diffusion = sdph::diffusion_time_step(k.h, diffusivity, k.diffusion_number);
+  return p;
+}
+
+#ifdef SDPH_LANES
+// lane l of two particles' stress
+template <class Stress, class Pair> inline Stress lane_of(const Pair &two, int l)
+{
+  Stress p;
+  for (int c = 0; c < 6; c++) {
+    p.sigma[c] = two.sigma[c][l];
+    p.stress_rho2[c] = two.stress_rho2[c][l];
+  }
+  p.sound_speed = two.sound_speed[l];
+  p.conductivity = two.conductivity[l];
+  p.heat_conductivity = two.heat_conductivity[l];
+  p.pressure = two.pressure[l];
+  p.packing_rho2 = two.packing_rho2[l];
+  p.dissipation = two.dissipation[l];
+  p.dtheta_loss = two.dtheta_loss[l];
+  p.speed = two.speed[l];
+  p.dt_sound = two.dt_sound[l];
+  p.dt_diffusion = two.dt_diffusion[l];
+  return p;
+}
+#endif
+}    // namespace
+
+// inlined into both loops of the stress pass (out of line it is 2 % of the pair)
+SDPH_ALWAYS_INLINE void PairSDPHKTGF::store_stress(int i, AtomVecSDPH *avec,
+                                                   const ParticleStress<double> &p,
+                                                   double &local_dt_sound,
+                                                   double &local_dt_diffusion, double &local_cmax)
+{
+  const double *rho = atom->rho;
+  for (int k = 0; k < 6; k++) stress_rho2[i][k] = p.stress_rho2[k];
+  sound_speed[i] = p.sound_speed;
+  theta_conductivity[i] = p.conductivity;
+  heat_conductivity[i] = p.heat_conductivity;
+  pressure[i] = p.pressure;
+  packing_rho2[i] = p.packing_rho2;
+
+  bool finite =
+      std::isfinite(p.sound_speed) && std::isfinite(p.conductivity) && std::isfinite(p.dissipation);
+  for (int k = 0; k < 6; k++) finite = finite && std::isfinite(p.sigma[k]);
+  if (!finite)
+    error->one(FLERR,
+               "pair_style sdph/ktgf: non-finite stress at atom {} (rho {}, theta {}, dmean {}) "
+               "on step {}",
+               atom->tag[i], rho[i], avec->theta[i], avec->dmean[i], update->ntimestep);
+  avec->dtheta[i] -= p.dtheta_loss;
+
+  local_dt_sound = std::min(local_dt_sound, p.dt_sound);
+  local_cmax = std::max(local_cmax, p.sound_speed);
+  local_dt_diffusion = std::min(local_dt_diffusion, p.dt_diffusion);
+  const double dt_i = std::min(p.dt_sound, p.dt_diffusion);
+  if (dt_i < limiting_atom[0]) {
+    const double *xi = atom->x[i];
+    const double atom_data[8] = {
+        dt_i,  static_cast<double>(atom->tag[i]), xi[0], xi[1], xi[2], p.sound_speed, p.speed,
+        rho[i]};
+    std::copy(atom_data, atom_data + 8, limiting_atom);
+  }
+}
+
+void PairSDPHKTGF::stress_of_particle(int i, AtomVecSDPH *avec, double &local_dt_sound,
+                                      double &local_dt_diffusion, double &local_cmax)
+{
+  const int itype = atom->type[i];
+  if (!setflag[itype][itype]) {    // an atom of another sub-style of pair_style hybrid
+    for (int k = 0; k < 6; k++) stress_rho2[i][k] = 0.0;
+    sound_speed[i] = theta_conductivity[i] = heat_conductivity[i] = 0.0;
+    pressure[i] = packing_rho2[i] = 0.0;
+    return;
+  }
+  sdph::SolidsMaterial m = material(itype);
+  // a wet group (PHYSICS.md 7): its grains' density changes as they dry, rho_s is theirs now
+  if (avec->is_wet(i))
+    m.rho_s = sdph::particle_grain_density(atom->rmass[i], avec->ngrain[i], avec->dmean[i],
+                                           avec->dvar[i], domain->dimension);
+  const StressConstants constants{h, cfl, diffusion_number, sin_friction[itype], heat != 0};
+  const auto p =
+      particle_stress<ParticleStress<double>>(m, closures, constants, atom->rho[i], avec->theta[i],
+                                              avec->dmean[i], gradv[i], atom->vest[i]);
+  store_stress(i, avec, p, local_dt_sound, local_dt_diffusion, local_cmax);
+}
+
 void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusion,
                                double &local_cmax)
 {
   auto *avec = AtomVecSDPH::of(atom);
-  double *rho = atom->rho, **vest = atom->vest;
-  double *theta = avec->theta, *dtheta = avec->dtheta, *dmean = avec->dmean;
-  const double *rmass = atom->rmass, *ngrain = avec->ngrain, *dvar = avec->dvar;
-  const int *type = atom->type;
-  const tagint *tag = atom->tag;
   const int nlocal = atom->nlocal;
 
   limiting_atom[0] = infinity;
   sin_friction.resize(atom->ntypes + 1);
   for (int t = 1; t <= atom->ntypes; t++) sin_friction[t] = std::sin(friction_angle[t]);
-  for (int i = 0; i < nlocal; i++) {
-    const int itype = type[i];
-    if (!setflag[itype][itype]) {    // an atom of another sub-style of pair_style hybrid
-      for (int k = 0; k < 6; k++) stress_rho2[i][k] = 0.0;
-      sound_speed[i] = theta_conductivity[i] = heat_conductivity[i] = 0.0;
-      pressure[i] = packing_rho2[i] = 0.0;
+  int i = 0;
+#ifdef SDPH_LANES
+  // two particles at a time where they share a material: same type, dry, of this sub-style
+  const int *type = atom->type;
+  double *rho = atom->rho, **vest = atom->vest;
+  const double *theta = avec->theta, *dmean = avec->dmean;
+  for (; i + 1 < nlocal; i += 2) {
+    const int j = i + 1, itype = type[i];
+    if (type[j] != itype || !setflag[itype][itype] || avec->is_wet(i) || avec->is_wet(j)) {
+      stress_of_particle(i, avec, local_dt_sound, local_dt_diffusion, local_cmax);
+      stress_of_particle(j, avec, local_dt_sound, local_dt_diffusion, local_cmax);
       continue;
     }
-    sdph::SolidsMaterial m = material(itype);
-    // a wet group (PHYSICS.md 7): its grains' density changes as they dry, rho_s is theirs now
-    if (avec->is_wet(i))
-      m.rho_s =
-          sdph::particle_grain_density(rmass[i], ngrain[i], dmean[i], dvar[i], domain->dimension);
-    const sdph::SolidsState s =
-        sdph::evaluate_solids_state(m, closures, rho[i], theta[i], dmean[i]);
-
-    const double *G = gradv[i];
-    double D[3][3];
-    for (int a = 0; a < 3; a++)
-      for (int b = 0; b < 3; b++) D[a][b] = 0.5 * (G[3 * a + b] + G[3 * b + a]);
-    const double divv = G[0] + G[4] + G[8];
-
-    // Schaeffer frictional viscosity on the packing pressure (PHYSICS.md 3, T1-29)
-    double mu_fr = 0.0;
-    if (closures.friction && s.packing_pressure > 0.0)
-      mu_fr = sdph::schaeffer_viscosity_from_sine(s.packing_pressure, sin_friction[itype],
-                                                  sdph::deviatoric_second_invariant(D),
-                                                  closures.mu_fr_max);
-    const double mu = s.shear_viscosity + mu_fr;
-
-    // sigma = -p I + alpha mu (grad v + grad v^T) + alpha (lambda - 2/3 mu) div v I  (T1-6)
-    const double shear = 2.0 * s.alpha * mu;
-    const double normal = -s.pressure + s.alpha * (s.bulk_viscosity - 2.0 / 3.0 * mu) * divv;
-    double sigma[6];
-    sigma[XX] = normal + shear * D[0][0];
-    sigma[YY] = normal + shear * D[1][1];
-    sigma[ZZ] = normal + shear * D[2][2];
-    sigma[XY] = shear * D[0][1];
-    sigma[XZ] = shear * D[0][2];
-    sigma[YZ] = shear * D[1][2];
-    // the force pass needs sigma / rho^2 and p_fr / rho^2: scaled once per particle here
-    // instead of once per pair there
-    const double inv_rho2 = 1.0 / (rho[i] * rho[i]);
-    for (int k = 0; k < 6; k++) stress_rho2[i][k] = sigma[k] * inv_rho2;
-    sound_speed[i] = sqrt(std::max(s.sound_speed2, 0.0));
-    theta_conductivity[i] = s.conductivity;
-    heat_conductivity[i] = heat ? s.alpha * m.conductivity : 0.0;
-    pressure[i] = s.pressure;
-    packing_rho2[i] = s.packing_pressure * inv_rho2;
-
-    bool finite = std::isfinite(sound_speed[i]) && std::isfinite(s.conductivity) &&
-        std::isfinite(s.dissipation);
-    for (int k = 0; k < 6; k++) finite = finite && std::isfinite(sigma[k]);
-    if (!finite)
-      error->one(FLERR,
-                 "pair_style sdph/ktgf: non-finite stress at atom {} (rho {}, theta {}, dmean {}) "
-                 "on step {}",
-                 tag[i], rho[i], theta[i], dmean[i], update->ntimestep);
-
-    // collisional dissipation: (3/2) rho dTheta/dt = ... - gamma  (T1-21, T1-23)
-    dtheta[i] -= 2.0 / 3.0 * s.dissipation / rho[i];
-
-    // explicit limits: sound + advection, viscous, Theta and heat diffusion (PHYSICS.md 2)
-    const double speed =
-        sqrt(vest[i][0] * vest[i][0] + vest[i][1] * vest[i][1] + vest[i][2] * vest[i][2]);
-    const double dt_sound_i = sdph::sound_speed_time_step(h, sound_speed[i], speed, cfl);
-    local_dt_sound = std::min(local_dt_sound, dt_sound_i);
-    local_cmax = std::max(local_cmax, sound_speed[i]);
-    const double nu = s.alpha * (mu + s.bulk_viscosity) / rho[i];
-    const double theta_diffusivity = s.conductivity / (1.5 * rho[i]);
-    const double heat_diffusivity = heat_conductivity[i] / (rho[i] * m.heat_capacity);
-    const double diffusivity = std::max({nu, theta_diffusivity, heat_diffusivity});
-    const double dt_diffusion_i = sdph::diffusion_time_step(h, diffusivity, diffusion_number);
-    local_dt_diffusion = std::min(local_dt_diffusion, dt_diffusion_i);
-    const double dt_i = std::min(dt_sound_i, dt_diffusion_i);
-    if (dt_i < limiting_atom[0]) {
-      const double *xi = atom->x[i];
-      const double atom_data[8] = {
-          dt_i, static_cast<double>(tag[i]), xi[0], xi[1], xi[2], sound_speed[i], speed, rho[i]};
-      std::copy(atom_data, atom_data + 8, limiting_atom);
-    }
+    Lanes G[9], v[3];
+    for (int c = 0; c < 9; c++) G[c] = Lanes{gradv[i][c], gradv[j][c]};
+    for (int a = 0; a < 3; a++) v[a] = Lanes{vest[i][a], vest[j][a]};
+    const StressConstants constants{h, cfl, diffusion_number, sin_friction[itype], heat != 0};
+    const auto two = particle_stress<ParticleStress<Lanes>>(
+        material(itype), closures, constants, Lanes{rho[i], rho[j]}, Lanes{theta[i], theta[j]},
+        Lanes{dmean[i], dmean[j]}, G, v);
+    store_stress(i, avec, lane_of<ParticleStress<double>>(two, 0), local_dt_sound,
+                 local_dt_diffusion, local_cmax);
+    store_stress(j, avec, lane_of<ParticleStress<double>>(two, 1), local_dt_sound,
+                 local_dt_diffusion, local_cmax);
   }
+#endif
+  for (; i < nlocal; i++)
+    stress_of_particle(i, avec, local_dt_sound, local_dt_diffusion, local_cmax);
 }
 
 /* ----------------------------------------------------------------------

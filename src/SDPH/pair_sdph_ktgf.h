@@ -44,6 +44,8 @@ PairStyle(sdph/ktgf,PairSDPHKTGF);
 
 namespace LAMMPS_NS {
 
+class AtomVecSDPH;
+
 class PairSDPHKTGF : public Pair {
  public:
   PairSDPHKTGF(class LAMMPS *);
@@ -157,6 +159,11 @@ class PairSDPHKTGF : public Pair {
   // vector and tensor are zero, and skipping them is most of the saving
   template <int DIM, sdph::Kernel KERNEL> void velocity_gradient_pass(int newton_pair);
   void stress_pass(double &local_dt_sound, double &local_dt_diffusion, double &local_cmax);
+  template <class V> struct ParticleStress;    // what the stress pass gives a particle
+  void stress_of_particle(int i, AtomVecSDPH *avec, double &local_dt_sound,
+                          double &local_dt_diffusion, double &local_cmax);
+  void store_stress(int i, AtomVecSDPH *avec, const ParticleStress<double> &,
+                    double &local_dt_sound, double &local_dt_diffusion, double &local_cmax);
   // true when the heat fluxes of the force pass can be non-zero (heat yes, some kappa_s > 0
   // and T not the same at every local and ghost particle); otherwise they are exactly 0
   bool heat_flows() const;

@@ -17,7 +17,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -183,33 +186,73 @@ TEST(PairSDPHKTGF, NewtonOnAndOffGiveTheSameTrajectories)
             << "\n";
 }
 
+namespace {
+// Runs the mixed bed (newton on) twice, `variant(k, input)` editing the input of run k = 0, 1
+// and adding its run commands, and expects x, v, rho and Theta of every atom to be the same
+// bits in the two; returns the number of values compared.
+int expect_same_bits(int dimension, const std::function<void(int, std::string &)> &variant)
+{
+  const std::vector<std::string> fields = {"x", "y", "z", "vx", "vy", "vz", "rho", "theta"};
+  std::map<long, std::vector<double>> result[2];
+  for (int k = 0; k < 2; k++) {
+    auto lmp = make_lammps();
+    std::string input = mixed_bed(dimension, true);
+    variant(k, input);
+    commands(lmp.get(), input);
+    result[k] = gather_atoms(lmp.get(), fields);
+  }
+  EXPECT_EQ(result[0].size(), dimension == 2 ? 64u : 125u);
+  int compared = 0;
+  for (const auto &[id, a] : result[0])
+    for (size_t f = 0; f < a.size(); f++, compared++)
+      EXPECT_EQ(a[f], result[1].at(id)[f])
+          << "dimension " << dimension << ", atom " << id << " " << fields[f];
+  return compared;
+}
+
+void replace_in(std::string &input, const std::string &key, const std::string &value)
+{
+  ASSERT_NE(input.find(key), std::string::npos) << key;
+  input.replace(input.find(key), key.size(), value);
+}
+}    // namespace
+
 // The force pass takes two pairs at a time (sdph_lanes.h) except on the steps that tally
 // energy and virial, which go pair by pair: the same bed run with pe and press at every
 // step and at none gives the same bits, in 2-D and 3-D (heat no: the heat fluxes also go
 // pair by pair).
 TEST(PairSDPHKTGF, TwoPairsAtATimeGiveThePairByPairBits)
 {
-  const std::vector<std::string> fields = {"x", "y", "z", "vx", "vy", "vz", "rho", "theta"};
   int compared = 0;
-  for (int dimension : {2, 3}) {
-    std::map<long, std::vector<double>> result[2];
-    for (int tally = 0; tally < 2; tally++) {
-      auto lmp = make_lammps();
-      std::string input = mixed_bed(dimension, true);
-      const std::string style = "pair_style sdph/ktgf 0.00684\n";
-      input.replace(input.find(style), style.size(), "pair_style sdph/ktgf 0.00684 heat no\n");
-      commands(lmp.get(), input);
-      commands(lmp.get(),
-               tally ? "thermo_style custom step pe press\nthermo 1\nrun 60"
-                     : "thermo_style custom step\nthermo 60\nrun 60");
-      result[tally] = gather_atoms(lmp.get(), fields);
-    }
-    ASSERT_EQ(result[0].size(), dimension == 2 ? 64u : 125u);
-    for (const auto &[id, a] : result[0])
-      for (size_t k = 0; k < a.size(); k++, compared++)
-        EXPECT_EQ(a[k], result[1].at(id)[k])
-            << "dimension " << dimension << ", atom " << id << " " << fields[k];
-  }
+  for (int dimension : {2, 3})
+    compared += expect_same_bits(dimension, [](int tally, std::string &input) {
+      replace_in(input, "pair_style sdph/ktgf 0.00684\n", "pair_style sdph/ktgf 0.00684 heat no\n");
+      input += tally ? "thermo_style custom step pe press\nthermo 1\nrun 60\n"
+                     : "thermo_style custom step\nthermo 60\nrun 60\n";
+    });
+  EXPECT_EQ(compared, 8 * (64 + 125));
+}
+
+// The stress pass takes two particles at a time where neighbours in memory are of one type
+// (sdph_lanes.h), else one by one: the mixed bed in one material, as one type and as two
+// types in alternation (every particle alone), gives the same bits in 2-D and 3-D.  Theta
+// is zero at some particles, and the densities span alpha_min.
+TEST(PairSDPHKTGF, TwoParticlesAtATimeGiveTheOneByOneBits)
+{
+  int compared = 0;
+  for (int dimension : {2, 3})
+    compared += expect_same_bits(dimension, [](int alternate, std::string &input) {
+      replace_in(input, "set type 1 type/fraction 2 0.3 1234\n",
+                 alternate
+                     ? "variable odd atom id%2\ngroup odd variable odd\nset group odd type 2\n"
+                     : "");
+      replace_in(input, "variable rs atom 3060*(type==1)+2500*(type==2)", "variable rs atom 3060");
+      replace_in(input, "variable th atom 1e-3*(1+0.5*sin(5*id))",
+                 "variable th atom 1e-3*(sin(5*id)>0)*sin(5*id)");
+      replace_in(input, "pair_coeff 2 2 2500 0.8 25 0.60 700 2.0",
+                 "pair_coeff 2 2 3060 0.9 30 0.63 840 1.0");
+      input += "atom_modify sort 0 0.0\nthermo 60\nrun 60\n";
+    });
   EXPECT_EQ(compared, 8 * (64 + 125));
 }
 

@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <vector>
 
 using namespace sdph;
 
@@ -212,6 +214,110 @@ TEST(KTGF, EvaluateSolidsStateEqualsTheSeparateClosures)
     }
   EXPECT_EQ(checked, 2 * 9);
 }
+
+#ifdef SDPH_LANES
+namespace {
+// a g0 closure outside the table (a quadratic, say): the
+// lanes take it by its scalar function, lane by lane
+void other_radial_distribution(double alpha, double, double &g0, double &dg0)
+{
+  g0 = 1.0 + 2.0 * alpha * alpha;
+  dg0 = 4.0 * alpha;
+}
+double other_value(double alpha, double am)
+{
+  double g, dg;
+  other_radial_distribution(alpha, am, g, dg);
+  return g;
+}
+double other_derivative(double alpha, double am)
+{
+  double g, dg;
+  other_radial_distribution(alpha, am, g, dg);
+  return dg;
+}
+bool same_bits(double a, double b)
+{
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
+}    // namespace
+
+// The stress pass evaluates two particles in the two lanes (sdph_lanes.h): each lane gives
+// the bits of the scalar call, in every regime (below the alpha floor, kinetic, packing,
+// beyond alpha_cap; Theta < 0, = 0, > 0), for the table's g0 closures and another one, with
+// each closure term on and off; and the Schaeffer viscosity and the time-step limits too.
+TEST(KTGF, SolidsStateInLanesIsTheScalarBitForBit)
+{
+  SolidsMaterial m;
+  m.rho_s = rs;
+  m.restitution = e;
+  m.alpha_max = am;
+  std::vector<RadialDistribution> models;
+  for (const auto &row : radial_distributions()) models.push_back(row.closure);
+  models.push_back({other_value, other_derivative, other_radial_distribution});
+  const double alphas[] = {0.0, 1e-4, 0.1, a, 0.5, 0.55, 0.6, am - 0.02, 0.62, 0.64};
+  const double thetas[] = {-1e-3, 0.0, 1e-6, th, 0.3};
+  int compared = 0;
+  for (const RadialDistribution &model : models)
+    for (int off = -1; off < 6; off++) {    // off: the closure term switched off, -1 none
+      ClosureSettings s;
+      s.g0_model = model;
+      bool *terms[] = {&s.kinetic_pressure, &s.viscosity,  &s.friction,
+                       &s.packing,          &s.conduction, &s.dissipation};
+      if (off >= 0) *terms[off] = false;
+      for (int k = 0; k < 50; k++) {
+        // two different particles in the two lanes
+        const double rho[2] = {alphas[k % 10] * rs, alphas[(3 * k + 7) % 10] * rs};
+        const double theta[2] = {thetas[k % 5], thetas[(k / 5 + 2) % 5]};
+        const double dd[2] = {d, 1.5 * d};
+        const auto two = evaluate_solids_state_of(m, s, Lanes{rho[0], rho[1]},
+                                                  Lanes{theta[0], theta[1]}, Lanes{dd[0], dd[1]});
+        for (int l = 0; l < 2; l++) {
+          const SolidsState one = evaluate_solids_state(m, s, rho[l], theta[l], dd[l]);
+          const double lane[] = {two.alpha[l],
+                                 two.g0[l],
+                                 two.kinetic_pressure[l],
+                                 two.packing_pressure[l],
+                                 two.pressure[l],
+                                 two.sound_speed2[l],
+                                 two.shear_viscosity[l],
+                                 two.bulk_viscosity[l],
+                                 two.conductivity[l],
+                                 two.dissipation[l]};
+          const double scalar[] = {
+              one.alpha,        one.g0,           one.kinetic_pressure, one.packing_pressure,
+              one.pressure,     one.sound_speed2, one.shear_viscosity,  one.bulk_viscosity,
+              one.conductivity, one.dissipation};
+          for (int f = 0; f < 10; f++, compared++)
+            EXPECT_TRUE(same_bits(lane[f], scalar[f]))
+                << "field " << f << ", rho " << rho[l] << ", theta " << theta[l] << ", off " << off;
+        }
+      }
+    }
+  EXPECT_EQ(compared, 3 * 7 * 50 * 2 * 10);
+
+  // Schaeffer: inert (p_fr <= 0), capped (at rest) and flowing lanes, mixed and alike
+  const double p_fr[] = {-1.0, 0.0, 2.0, 4e3};
+  const double i2d[] = {0.0, 1e-8, 1e-2, 10.0};
+  int schaeffer = 0;
+  for (int k = 0; k < 16; k++) {
+    const double p0 = p_fr[k % 4], p1 = p_fr[k / 4], i0 = i2d[k / 4], i1 = i2d[(k + 1) % 4];
+    const Lanes two = schaeffer_viscosity_from_sine(Lanes{p0, p1}, 0.5, Lanes{i0, i1}, 100.0);
+    EXPECT_TRUE(same_bits(two[0], schaeffer_viscosity_from_sine(p0, 0.5, i0, 100.0))) << k;
+    EXPECT_TRUE(same_bits(two[1], schaeffer_viscosity_from_sine(p1, 0.5, i1, 100.0))) << k;
+    schaeffer += 2;
+  }
+  EXPECT_EQ(schaeffer, 32);
+  // the limits, with a zero signal or diffusivity in one lane
+  const Lanes dt_sound = sound_speed_time_step(0.01, Lanes{0.0, 19.0}, Lanes{0.0, 1.0}, 0.25);
+  const Lanes dt_diffusion = diffusion_time_step(0.01, Lanes{2.0, 0.0}, 0.125);
+  EXPECT_TRUE(same_bits(dt_sound[0], sound_speed_time_step(0.01, 0.0, 0.0, 0.25)));
+  EXPECT_TRUE(same_bits(dt_sound[1], sound_speed_time_step(0.01, 19.0, 1.0, 0.25)));
+  EXPECT_TRUE(same_bits(dt_diffusion[0], diffusion_time_step(0.01, 2.0, 0.125)));
+  EXPECT_TRUE(same_bits(dt_diffusion[1], diffusion_time_step(0.01, 0.0, 0.125)));
+  EXPECT_TRUE(std::isinf(dt_sound[0]) && std::isinf(dt_diffusion[1]));
+}
+#endif
 
 TEST(KTGF, HaffTimeAndTimeSteps)
 {
