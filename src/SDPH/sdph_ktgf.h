@@ -220,7 +220,8 @@ namespace detail {
                                               V &p, V &dp)
   {
     p = dp = V{};
-    const auto inert = alpha <= law.alpha_min;    // (not !(alpha > alpha_min): a NaN goes on)
+    // the scalar form returns 0 for alpha <= alpha_min; a NaN alpha goes on, as there
+    const auto inert = alpha <= law.alpha_min;
     if (lane_all(inert)) return;
     const double alpha_cap = alpha_max - law.gap;
     const V a = lane_min(alpha, lanes_of<V>(alpha_cap));
