@@ -943,63 +943,48 @@ inline Stress particle_stress(const sdph::SolidsMaterial &m, const sdph::Closure
   return p;
 }
 
-#ifdef SDPH_LANES
-// lane l of two particles' stress
-template <class Stress, class Pair> inline Stress lane_of(const Pair &two, int l)
-{
-  Stress p;
-  for (int c = 0; c < 6; c++) {
-    p.sigma[c] = two.sigma[c][l];
-    p.stress_rho2[c] = two.stress_rho2[c][l];
-  }
-  p.sound_speed = two.sound_speed[l];
-  p.conductivity = two.conductivity[l];
-  p.heat_conductivity = two.heat_conductivity[l];
-  p.pressure = two.pressure[l];
-  p.packing_rho2 = two.packing_rho2[l];
-  p.dissipation = two.dissipation[l];
-  p.dtheta_loss = two.dtheta_loss[l];
-  p.speed = two.speed[l];
-  p.dt_sound = two.dt_sound[l];
-  p.dt_diffusion = two.dt_diffusion[l];
-  return p;
-}
-#endif
 }    // namespace
 
-// inlined into both loops of the stress pass (out of line it is 2 % of the pair)
-SDPH_ALWAYS_INLINE void PairSDPHKTGF::store_stress(int i, AtomVecSDPH *avec,
-                                                   const ParticleStress<double> &p,
-                                                   double &local_dt_sound,
-                                                   double &local_dt_diffusion, double &local_cmax)
+// particle i's stress from lane l of p (l = 0 for a double); inlined into both loops of the
+// stress pass (out of line it is 2 % of the pair)
+template <class V>
+SDPH_ALWAYS_INLINE void
+PairSDPHKTGF::store_stress(int i, AtomVecSDPH *avec, const ParticleStress<V> &p, int l,
+                           double &local_dt_sound, double &local_dt_diffusion, double &local_cmax)
 {
+  using sdph::lane;
   const double *rho = atom->rho;
-  for (int k = 0; k < 6; k++) stress_rho2[i][k] = p.stress_rho2[k];
-  sound_speed[i] = p.sound_speed;
-  theta_conductivity[i] = p.conductivity;
-  heat_conductivity[i] = p.heat_conductivity;
-  pressure[i] = p.pressure;
-  packing_rho2[i] = p.packing_rho2;
+  double sigma[6];
+  for (int k = 0; k < 6; k++) {
+    sigma[k] = lane(p.sigma[k], l);
+    stress_rho2[i][k] = lane(p.stress_rho2[k], l);
+  }
+  const double c = lane(p.sound_speed, l), conductivity = lane(p.conductivity, l);
+  const double dissipation = lane(p.dissipation, l);
+  sound_speed[i] = c;
+  theta_conductivity[i] = conductivity;
+  heat_conductivity[i] = lane(p.heat_conductivity, l);
+  pressure[i] = lane(p.pressure, l);
+  packing_rho2[i] = lane(p.packing_rho2, l);
 
-  bool finite =
-      std::isfinite(p.sound_speed) && std::isfinite(p.conductivity) && std::isfinite(p.dissipation);
-  for (int k = 0; k < 6; k++) finite = finite && std::isfinite(p.sigma[k]);
+  bool finite = std::isfinite(c) && std::isfinite(conductivity) && std::isfinite(dissipation);
+  for (int k = 0; k < 6; k++) finite = finite && std::isfinite(sigma[k]);
   if (!finite)
     error->one(FLERR,
                "pair_style sdph/ktgf: non-finite stress at atom {} (rho {}, theta {}, dmean {}) "
                "on step {}",
                atom->tag[i], rho[i], avec->theta[i], avec->dmean[i], update->ntimestep);
-  avec->dtheta[i] -= p.dtheta_loss;
+  avec->dtheta[i] -= lane(p.dtheta_loss, l);
 
-  local_dt_sound = std::min(local_dt_sound, p.dt_sound);
-  local_cmax = std::max(local_cmax, p.sound_speed);
-  local_dt_diffusion = std::min(local_dt_diffusion, p.dt_diffusion);
-  const double dt_i = std::min(p.dt_sound, p.dt_diffusion);
+  const double dt_sound = lane(p.dt_sound, l), dt_diffusion = lane(p.dt_diffusion, l);
+  local_dt_sound = std::min(local_dt_sound, dt_sound);
+  local_cmax = std::max(local_cmax, c);
+  local_dt_diffusion = std::min(local_dt_diffusion, dt_diffusion);
+  const double dt_i = std::min(dt_sound, dt_diffusion);
   if (dt_i < limiting_atom[0]) {
     const double *xi = atom->x[i];
     const double atom_data[8] = {
-        dt_i,  static_cast<double>(atom->tag[i]), xi[0], xi[1], xi[2], p.sound_speed, p.speed,
-        rho[i]};
+        dt_i, static_cast<double>(atom->tag[i]), xi[0], xi[1], xi[2], c, lane(p.speed, l), rho[i]};
     std::copy(atom_data, atom_data + 8, limiting_atom);
   }
 }
@@ -1023,7 +1008,7 @@ void PairSDPHKTGF::stress_of_particle(int i, AtomVecSDPH *avec, double &local_dt
   const auto p =
       particle_stress<ParticleStress<double>>(m, closures, constants, atom->rho[i], avec->theta[i],
                                               avec->dmean[i], gradv[i], atom->vest[i]);
-  store_stress(i, avec, p, local_dt_sound, local_dt_diffusion, local_cmax);
+  store_stress(i, avec, p, 0, local_dt_sound, local_dt_diffusion, local_cmax);
 }
 
 void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusion,
@@ -1055,10 +1040,8 @@ void PairSDPHKTGF::stress_pass(double &local_dt_sound, double &local_dt_diffusio
     const auto two = particle_stress<ParticleStress<Lanes>>(
         material(itype), closures, constants, Lanes{rho[i], rho[j]}, Lanes{theta[i], theta[j]},
         Lanes{dmean[i], dmean[j]}, G, v);
-    store_stress(i, avec, lane_of<ParticleStress<double>>(two, 0), local_dt_sound,
-                 local_dt_diffusion, local_cmax);
-    store_stress(j, avec, lane_of<ParticleStress<double>>(two, 1), local_dt_sound,
-                 local_dt_diffusion, local_cmax);
+    store_stress(i, avec, two, 0, local_dt_sound, local_dt_diffusion, local_cmax);
+    store_stress(j, avec, two, 1, local_dt_sound, local_dt_diffusion, local_cmax);
   }
 #endif
   for (; i < nlocal; i++)
@@ -1114,10 +1097,10 @@ template <int DIM> void PairSDPHKTGF::force_pass(int newton_pair)
 // `add` one pair after the other in the list's order.  Inlined: out of line, i's sums that
 // `add` holds by reference would go through memory at every pair (6 % slower)
 template <int DIM, class Add>
-__attribute__((always_inline)) inline void
-PairSDPHKTGF::pairs_in_lanes(const ForceSite<DIM> &si, const int *jlist, int jnum,
-                             const double *factor, const ForceSite<DIM> *site,
-                             const PairConstants &constants, Add &add)
+SDPH_ALWAYS_INLINE void PairSDPHKTGF::pairs_in_lanes(const ForceSite<DIM> &si, const int *jlist,
+                                                     int jnum, const double *factor,
+                                                     const ForceSite<DIM> *site,
+                                                     const PairConstants &constants, Add &add)
 {
   int *js = support_j.data();
   double *ws = support_wf.data(), *inverse = support_inverse.data();

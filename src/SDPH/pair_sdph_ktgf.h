@@ -162,7 +162,8 @@ class PairSDPHKTGF : public Pair {
   template <class V> struct ParticleStress;    // what the stress pass gives a particle
   void stress_of_particle(int i, AtomVecSDPH *avec, double &local_dt_sound,
                           double &local_dt_diffusion, double &local_cmax);
-  void store_stress(int i, AtomVecSDPH *avec, const ParticleStress<double> &,
+  template <class V>
+  void store_stress(int i, AtomVecSDPH *avec, const ParticleStress<V> &, int lane,
                     double &local_dt_sound, double &local_dt_diffusion, double &local_cmax);
   // true when the heat fluxes of the force pass can be non-zero (heat yes, some kappa_s > 0
   // and T not the same at every local and ghost particle); otherwise they are exactly 0

@@ -59,8 +59,7 @@ template <Kernel K> class GradientFactor {
     const V q = lane_sqrt(rsq) * inv_h;
     if constexpr (K == Kernel::WendlandC2) {
       // -5 a_D / h^2 (1 - q/2)^3, the clamp makes it 0 beyond the support without a branch
-      const V one_less = 1.0 - 0.5 * q;
-      const V s = one_less < 0.0 ? V{} : one_less;    // std::max(1 - q/2, 0.0)
+      const V s = lane_max(1.0 - 0.5 * q, V{});
       return coefficient * s * s * s;
     } else {
       // sigma_D / h^2 {-3 + 9/4 q  (q < 1);  -3/4 (2 - q)^2 / q  (1 <= q < 2)}, both
@@ -68,8 +67,7 @@ template <Kernel K> class GradientFactor {
       // and a missed branch costs more than the division (the unused -inf at q = 0 is
       // discarded); the clamp gives (-)0 beyond the support
       const V inner = coefficient * (-3.0 + 2.25 * q);
-      const V two_less = 2.0 - q;
-      const V s = two_less < 0.0 ? V{} : two_less;    // std::max(2 - q, 0.0)
+      const V s = lane_max(2.0 - q, V{});
       const V outer = -coefficient * 0.75 * s * s / q;
       return q < 1.0 ? inner : outer;
     }

@@ -6,15 +6,19 @@
 
 namespace sdph {
 
+// Each g0 closure's formula is written once, in sdph_ktgf.h's detail templates (value and
+// slope together, on double or Lanes); the value and the slope alone are taken from them.
 double lun_radial_distribution(double alpha, double alpha_max)
 {
-  return 1.0 / (1.0 - std::cbrt(alpha / alpha_max));
+  double g0, dg0;
+  detail::lun_radial_distribution_and_derivative(alpha, alpha_max, g0, dg0);
+  return g0;
 }
 
 double lun_radial_distribution_derivative(double alpha, double alpha_max)
 {
   double g0, dg0;
-  lun_radial_distribution_and_derivative(alpha, alpha_max, g0, dg0);
+  detail::lun_radial_distribution_and_derivative(alpha, alpha_max, g0, dg0);
   return dg0;
 }
 
@@ -25,15 +29,16 @@ void lun_radial_distribution_and_derivative(double alpha, double alpha_max, doub
 
 double carnahan_starling_radial_distribution(double alpha, double /*alpha_max*/)
 {
-  const double void_fraction = 1.0 - alpha;
-  return (1.0 - 0.5 * alpha) / (void_fraction * void_fraction * void_fraction);
+  double g0, dg0;
+  detail::carnahan_starling_radial_distribution_and_derivative(alpha, g0, dg0);
+  return g0;
 }
 
 double carnahan_starling_radial_distribution_derivative(double alpha, double /*alpha_max*/)
 {
-  const double void_fraction = 1.0 - alpha;
-  const double v2 = void_fraction * void_fraction;
-  return (2.5 - alpha) / (v2 * v2);
+  double g0, dg0;
+  detail::carnahan_starling_radial_distribution_and_derivative(alpha, g0, dg0);
+  return dg0;
 }
 
 void carnahan_starling_radial_distribution_and_derivative(double alpha, double /*alpha_max*/,

@@ -297,7 +297,7 @@ namespace detail {
   inline void lun_radial_distribution_and_derivative(V alpha, double alpha_max, V &g0, V &dg0)
   {
     // d/da [1 - (a/am)^(1/3)]^(-1) = g0^2 (1/3) (a/am)^(-2/3) / am, with g0 from the same
-    // cube root (the same bits as lun_radial_distribution)
+    // cube root
     const V ratio = cube_root(alpha / alpha_max);
     g0 = 1.0 / (1.0 - ratio);
     dg0 = g0 * g0 / (3.0 * alpha_max * ratio * ratio);

@@ -43,6 +43,11 @@ template <class V> inline V lanes_of(double a)
 {
   return a;
 }
+// lane l of a value: a double is its own only lane
+inline double lane(double a, int)
+{
+  return a;
+}
 
 #if defined(__GNUC__) && !defined(SDPH_NO_LANES)
 #define SDPH_LANES 1
@@ -80,6 +85,10 @@ inline bool lane_all(LaneMask mask)
 template <> inline Lanes lanes_of<Lanes>(double a)
 {
   return Lanes{a, a};
+}
+inline double lane(Lanes a, int l)
+{
+  return a[l];
 }
 #else
 #define SDPH_ALWAYS_INLINE inline
