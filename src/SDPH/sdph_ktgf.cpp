@@ -105,24 +105,21 @@ double drag_fluctuation_exchange(double beta_gs, double theta)
   return -3.0 * beta_gs * theta;
 }
 
+// The packing law's formula is written once, in sdph_ktgf.h's detail template (pressure and
+// slope together, as evaluate_solids_state takes them); the value and the slope alone are
+// taken from it.
 double packing_pressure(double alpha, double alpha_max, const PackingLaw &law)
 {
-  if (alpha <= law.alpha_min) return 0.0;
-  const double alpha_cap = alpha_max - law.gap;
-  const double a = std::min(alpha, alpha_cap);
-  const double p = law.coefficient * detail::power(a - law.alpha_min, law.exponent_n) /
-      detail::power(alpha_max - a, law.exponent_p);
-  if (alpha <= alpha_cap) return p;
-  return p + packing_pressure_derivative(alpha_cap, alpha_max, law) * (alpha - alpha_cap);
+  double p, dp;
+  detail::packing_pressure_and_derivative(alpha, alpha_max, law, p, dp);
+  return p;
 }
 
 double packing_pressure_derivative(double alpha, double alpha_max, const PackingLaw &law)
 {
-  if (alpha <= law.alpha_min) return 0.0;
-  const double a = std::min(alpha, alpha_max - law.gap);
-  const double p = law.coefficient * detail::power(a - law.alpha_min, law.exponent_n) /
-      detail::power(alpha_max - a, law.exponent_p);
-  return p * (law.exponent_n / (a - law.alpha_min) + law.exponent_p / (alpha_max - a));
+  double p, dp;
+  detail::packing_pressure_and_derivative(alpha, alpha_max, law, p, dp);
+  return dp;
 }
 
 double schaeffer_viscosity(double p_fr, double friction_angle, double i2d, double mu_max)
