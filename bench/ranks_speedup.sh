@@ -62,8 +62,12 @@ for k in $(seq 1 "$PAIRS"); do
   walls+=("$rw") loops+=("$rl") pairs+=("$rp")
   if [ "${CEILING:-0}" = 1 ]; then
     run 1 "$k" twin_a >"$OUT/twin_a.$k.txt" &
+    twin_a=$!
     run 1 "$k" twin_b >"$OUT/twin_b.$k.txt" &
-    wait
+    twin_b=$!
+    # a failed copy stops the script (set -e), as the other runs do
+    wait "$twin_a"
+    wait "$twin_b"
     read -r wa _ _ <"$OUT/twin_a.$k.txt"
     read -r wb _ _ <"$OUT/twin_b.$k.txt"
     slower=$(awk -v a="$wa" -v b="$wb" 'BEGIN { print (a > b ? a : b) }')
